@@ -1,0 +1,158 @@
+/// @file controller.h
+/// The controller tick: the one function the simulator and the firmware call
+/// at 1 kHz. Sensors (4 joint angles, 4 velocities, 2 foot contacts) and dt in;
+/// 4 joint torques and diagnostics out.
+///
+/// Composition (Nakanishi et al. 2004, Fig. 2): a cpg_gait network (phase
+/// oscillators, heel strikes, frequency adaptation), one cpg_dmp per joint
+/// whose forcing term is the learned regressor of its joint type (hip or knee,
+/// shared by both legs, PAPER.md 1.6), and one cpg_pd per joint.
+///   theta_d = sign(type) * y,  thetadot_d = sign(type) * omega (z + f)
+/// sign is the robot's sign convention relative to the learned data (the
+/// paper's footnote 3: hip -1, knee +1).
+///
+/// Start-up (gait initiation; the paper hand-designed the first step): in
+/// CPG_MODE_STARTUP the controller moves from the posture measured at the first
+/// tick to the CPG's heel-strike posture (leading leg at phase 0, trailing leg
+/// at phase pi) along a minimum-jerk path of startup_duration, lifting the
+/// leading knee by startup_knee_lift on the way. The CPG is switched on
+/// (CPG_MODE_WALK, heel strike of the leading leg) at that foot's touchdown
+/// once it has been off the ground, or at startup_duration + startup_timeout.
+/// With startup_duration = 0 the CPG runs from the first tick, its DMPs placed
+/// on their limit cycle.
+///
+/// On-line learning (learn = true): each tick also treats the measured joint
+/// motion as a demonstration (kinesthetic teaching) and runs one RLS update of
+/// the joint type's regressor per joint.
+///
+/// | parameter        | default          | unit  |
+/// |------------------|------------------|-------|
+/// | lwr              | cpg_lwr_default_def(), learn off | - |
+/// | y_m (hip, knee)  | 0, 0.35          | rad   |
+/// | r0               | 0.7              | -     |
+/// | sign (hip, knee) | -1, +1           | -     |
+/// | pd (hip, knee)   | kp 8 / 6, kd 0.05, tau_max 3 | N m/rad, N m s/rad, N m |
+/// | gait             | cpg_gait_default_def() | - |
+/// | startup_duration | 0.5              | s     |
+/// | startup_knee_lift| 0.4              | rad   |
+/// | startup_timeout  | 0.5              | s     |
+/// | startup_leg      | CPG_LEG_LEFT     | -     |
+/// | q_limit          | 2 pi             | rad   |
+/// | dt_max           | 0.02             | s     |
+///
+/// Fixed-point behavior: as the composed modules.
+#ifndef CPG_CONTROLLER_H
+#define CPG_CONTROLLER_H
+
+#include "cpg/dmp.h"
+#include "cpg/gait.h"
+#include "cpg/lwr.h"
+#include "cpg/pd.h"
+
+/// Joint type: which learned pattern a joint uses.
+typedef enum cpg_joint_type
+{
+    CPG_TYPE_HIP = 0,
+    CPG_TYPE_KNEE = 1,
+    CPG_TYPE_COUNT = 2
+} cpg_joint_type;
+
+/// Controller mode.
+typedef enum cpg_mode
+{
+    CPG_MODE_STARTUP = 0, ///< Gait initiation (first step).
+    CPG_MODE_WALK = 1,    ///< CPG running.
+    CPG_MODE_FAULT = 2    ///< Numeric fault: torques are zero until cpg_controller_reset.
+} cpg_mode;
+
+/// Caller storage in cpg_scalar elements: one regressor per joint type.
+#define CPG_CONTROLLER_STORAGE_LEN(n_basis, learn) (2u * CPG_LWR_STORAGE_LEN(n_basis, learn))
+
+/// Sensor readings of one tick.
+typedef struct cpg_sensors
+{
+    cpg_scalar q[CPG_JOINT_COUNT];  ///< Joint angles, robot convention (cpg_joint order) [rad].
+    cpg_scalar qd[CPG_JOINT_COUNT]; ///< Joint velocities [rad/s].
+    bool contact[CPG_LEG_COUNT];    ///< Raw foot-contact booleans (cpg_leg order).
+} cpg_sensors;
+
+/// Commands and diagnostics of one tick.
+typedef struct cpg_output
+{
+    cpg_scalar torque[CPG_JOINT_COUNT]; ///< Torque commands [N m].
+    cpg_scalar q_des[CPG_JOINT_COUNT];  ///< Desired angles [rad].
+    cpg_scalar qd_des[CPG_JOINT_COUNT]; ///< Desired velocities [rad/s].
+    cpg_scalar phi[CPG_JOINT_COUNT];    ///< Oscillator phases [rad].
+    cpg_scalar omega_hat;               ///< Frequency estimate [rad/s].
+    int heel_strike;                    ///< Leg that struck this tick, or CPG_LEG_NONE.
+    cpg_scalar t_step;                  ///< Duration of the step that just ended [s].
+    cpg_scalar phi_before;              ///< Striking leg's phase before the reset [rad].
+    uint32_t steps;                     ///< Heel strikes since the CPG started [-].
+    int mode;                           ///< cpg_mode.
+} cpg_output;
+
+/// Parameters. Start from cpg_controller_default_def().
+typedef struct cpg_controller_def
+{
+    cpg_lwr_def lwr;                            ///< Kernels (same for hip and knee).
+    const cpg_scalar *weights[CPG_TYPE_COUNT];  ///< Learned weights (2 n_basis each) [rad]; copied at init; NULL = zero.
+    cpg_dmp_def dmp[CPG_TYPE_COUNT];            ///< Transformation systems; y_m is the run-time offset.
+    cpg_scalar sign[CPG_TYPE_COUNT];            ///< Robot sign per joint type, +1 or -1 [-].
+    cpg_gait_def gait;                          ///< Network, heel strikes, frequency update.
+    cpg_pd_def pd[CPG_TYPE_COUNT];              ///< PD gains per joint type.
+    cpg_scalar startup_duration;                ///< Length of the first-step move, >= 0 [s].
+    cpg_scalar startup_knee_lift;               ///< Extra flexion of the leading knee mid-move [rad].
+    cpg_scalar startup_timeout;                 ///< Wait for touchdown after the move, >= 0 [s].
+    int startup_leg;                            ///< Leading leg (cpg_leg).
+    cpg_scalar q_limit;                         ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
+    cpg_scalar dt_max;                          ///< Largest accepted dt, > 0 [s].
+    uint32_t internal_cookie;                   ///< Set by cpg_controller_default_def(); do not touch.
+} cpg_controller_def;
+
+/// The controller. Read the documented fields only.
+typedef struct cpg_controller
+{
+    cpg_lwr lwr[CPG_TYPE_COUNT];        ///< Regressors (hip, knee).
+    cpg_dmp dmp[CPG_JOINT_COUNT];       ///< One DMP per joint.
+    cpg_dmp teacher[CPG_JOINT_COUNT];   ///< Teaching state per joint (learn mode).
+    cpg_gait gait;                      ///< The network.
+    cpg_pd pd[CPG_JOINT_COUNT];         ///< One tracker per joint.
+    cpg_scalar cycle_y[CPG_TYPE_COUNT][2]; ///< Limit-cycle y at phase 0 and pi [rad].
+    cpg_scalar cycle_z[CPG_TYPE_COUNT][2]; ///< Limit-cycle z at phase 0 and pi [rad].
+    cpg_scalar q_start[CPG_JOINT_COUNT];   ///< Posture at the first tick [rad].
+    cpg_scalar time;                    ///< Time since init or reset [s].
+    int mode;                           ///< cpg_mode.
+    bool started;                       ///< First tick seen.
+    bool lead_lifted;                   ///< Start-up: leading foot has left the ground.
+    cpg_controller_def def;             ///< Copy of the def (weights pointers not used after init).
+} cpg_controller;
+
+/// Storage length in cpg_scalar elements (0 if n_basis is out of range).
+CPG_API size_t cpg_controller_storage_len(int n_basis, bool learn);
+/// Defaults per the table above (Table II of the paper; weights NULL).
+CPG_API cpg_controller_def cpg_controller_default_def(void);
+/// Initialise: validates the def, carves storage, copies weights, places every
+/// DMP on its limit cycle (a bounded pre-run of 3 periods at 1000 steps each).
+/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE, CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *def,
+                                       cpg_scalar *storage, size_t storage_len);
+/// Back to the post-init state (learned weights are kept).
+CPG_API void cpg_controller_reset(cpg_controller *ctl);
+/// The 1 kHz tick.
+/// @param[in] sensors readings @param[in] dt step, in (0, dt_max] [s] @param[out] out commands
+/// @return CPG_OK; CPG_ERR_ARG (NULL, dt or an angle out of range) or CPG_ERR_NUMERIC
+///         (non-finite sensor) with the state unchanged and zero torques in out;
+///         CPG_ERR_STATE in fault mode; CPG_ERR_NUMERIC with mode set to CPG_MODE_FAULT
+///         if the internal state became non-finite.
+CPG_API cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors,
+                                       cpg_scalar dt, cpg_output *out);
+/// Replace the learned weights of one joint type (2 n_basis values) [rad].
+/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE, CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_scalar *w,
+                                              size_t n);
+/// Run n ticks over arrays of sensors (n) writing outputs (n): a batch entry
+/// point for bindings and replays. Stops at the first error and returns it.
+CPG_API cpg_status cpg_controller_run(cpg_controller *ctl, const cpg_sensors *sensors,
+                                      cpg_scalar dt, size_t n, cpg_output *out);
+
+#endif /* CPG_CONTROLLER_H */

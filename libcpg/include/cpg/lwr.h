@@ -1,0 +1,113 @@
+/// @file lwr.h
+/// Basis functions over phase and the locally weighted regression that learns
+/// the DMP forcing term: per-kernel incremental RLS (eq 9, with the activation
+/// factor the printed equation drops) and batch weighted least squares.
+///
+/// Nakanishi et al. 2004, eqs (6), (7), (9):
+///   f(v, phi) = sum_k psi_k w_k^T v / sum_k psi_k,  v = [r cos phi, r sin phi]   (6)
+///   psi_k = exp(h (cos(phi - c_k) - 1))    von Mises (default, periodic)
+///   psi_k = exp(-h (mod(phi, 2pi) - c_k)^2) the paper's literal eq (7) (option)
+///   RLS per kernel k, regressor x = v, target t, forgetting lambda:            (9)
+///     P_k <- (1/lambda) (P_k - psi P_k x x^T P_k / (lambda + psi x^T P_k x))
+///     w_k <- w_k + psi_k P_k(new) x (t - w_k(old)^T x)      (PAPER.md 1.5 fix)
+/// Centres are c_k = 2 pi k / N, k = 0..N-1. Only the kernels whose activation
+/// can exceed psi_min are evaluated (a window of fixed size set at init, so the
+/// cost per call is constant and much smaller than N). RLS with lambda = 1 from
+/// P = p0 I gives exactly the batch solution w = A^-1 b with
+/// A = I/p0 + sum psi x x^T, b = sum psi x t over the samples with psi >= psi_min.
+///
+/// | parameter | default | unit |
+/// |-----------|---------|------|
+/// | n_basis   | 25      | -    |
+/// | kernel    | von Mises | -  |
+/// | h         | 2.5 N   | - (von Mises), 1/rad^2 (Gaussian) |
+/// | psi_min   | 1e-3    | -    |
+/// | lambda    | 1       | -    |
+/// | p0        | 1e4     | -    |
+///
+/// Fixed-point behavior: see src/scalar.c for the exp/cos error; P_k is
+/// clamped to p0 and kept positive definite; the batch sums may saturate on
+/// very long data sets (counted by the saturation counter).
+#ifndef CPG_LWR_H
+#define CPG_LWR_H
+
+#include "cpg/scalar.h"
+
+/// Largest number of kernels per regressor [-].
+#define CPG_LWR_MAX_BASIS 256
+/// Caller storage for one regressor, in cpg_scalar elements: weights (2N),
+/// centre cos/sin (2N), and P_k (3N) when learning is enabled.
+#define CPG_LWR_STORAGE_LEN(n_basis, learn) ((size_t)(n_basis) * ((learn) ? 7u : 4u))
+
+/// Kernel shape.
+typedef enum cpg_kernel
+{
+    CPG_KERNEL_VON_MISES = 0, ///< exp(h (cos(phi - c) - 1)), periodic.
+    CPG_KERNEL_GAUSSIAN = 1   ///< exp(-h (mod(phi, 2pi) - c)^2), paper eq (7), not periodic.
+} cpg_kernel;
+
+/// Parameters of one regressor. Start from cpg_lwr_default_def().
+typedef struct cpg_lwr_def
+{
+    int n_basis;        ///< Number of kernels, 2..CPG_LWR_MAX_BASIS [-].
+    cpg_kernel kernel;  ///< Kernel shape.
+    cpg_scalar h;       ///< Kernel width parameter, > 0 [-] or [1/rad^2].
+    cpg_scalar psi_min; ///< Activations below this are not learned from, in (0, 1) [-].
+    bool learn;         ///< Keep P_k so the regressor can learn (RLS and batch).
+    cpg_scalar lambda;  ///< RLS forgetting factor, in (0, 1] [-].
+    cpg_scalar p0;      ///< Initial (and maximum) diagonal of P_k, > 0 [-].
+    uint32_t internal_cookie; ///< Set by cpg_lwr_default_def(); do not touch.
+} cpg_lwr_def;
+
+/// One regressor. Read the documented fields only.
+typedef struct cpg_lwr
+{
+    int n_basis;          ///< Number of kernels [-].
+    int n_half;           ///< Kernels evaluated on each side of the nearest centre [-].
+    cpg_scalar dc;        ///< Centre spacing 2pi/N [rad].
+    cpg_scalar *w;        ///< Weights, w_k = (w[2k], w[2k+1]) (2 N) [rad].
+    cpg_scalar *cos_c;    ///< cos(c_k) (N) [-].
+    cpg_scalar *sin_c;    ///< sin(c_k) (N) [-].
+    cpg_scalar *P;        ///< P_k = [[P[3k], P[3k+1]], [P[3k+1], P[3k+2]]] (3 N), or NULL [-].
+    uint32_t n_updates;   ///< Kernel updates performed by RLS [-].
+    uint32_t n_skipped;   ///< Kernel updates skipped (psi < psi_min, or bad numerics) [-].
+    cpg_lwr_def def;      ///< Copy of the def.
+} cpg_lwr;
+
+/// Storage length in cpg_scalar elements (0 if n_basis is out of range).
+CPG_API size_t cpg_lwr_storage_len(int n_basis, bool learn);
+/// Defaults: N = 25, von Mises, h = 62.5, psi_min = 1e-3, learn, lambda = 1, p0 = 1e4.
+CPG_API cpg_lwr_def cpg_lwr_default_def(void);
+/// Initialise; weights zero, P_k = p0 I.
+/// @return CPG_OK, CPG_ERR_ARG (NULL, cookie, n_basis, h, psi_min, lambda, p0),
+///         CPG_ERR_STORAGE (storage_len short), CPG_ERR_NUMERIC (non-finite field).
+CPG_API cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
+                                size_t storage_len);
+/// Weights back to zero and P_k to p0 I.
+CPG_API void cpg_lwr_reset(cpg_lwr *lwr);
+
+/// Kernel activation psi_k(phi) of all N kernels (not windowed; for plots and tests).
+/// @param[out] psi (n) [-]  @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE (n < N), CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_lwr_activations(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar *psi,
+                                       size_t n);
+/// Forcing term f(phi, r), eq (6).
+/// @param[in] phi phase [rad]  @param[in] r amplitude [-]  @param[out] f [rad]
+/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r,
+                                   cpg_scalar *f);
+/// One incremental RLS update of every kernel active at phi, eq (9) with psi.
+/// @param[in] target forcing-term target [rad]
+/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STATE (learn off), CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar target);
+/// Batch weighted least squares over n samples (replaces weights and P_k).
+/// @param[in] phi (n) [rad] @param[in] r (n) [-] @param[in] target (n) [rad]
+/// @return CPG_OK, CPG_ERR_ARG (NULL, n < 1), CPG_ERR_STATE (learn off),
+///         CPG_ERR_NUMERIC (non-finite sample, singular system).
+CPG_API cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scalar *r,
+                                     const cpg_scalar *target, size_t n);
+/// Copy 2N weights in. @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE (n < 2N), CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_lwr_set_weights(cpg_lwr *lwr, const cpg_scalar *w, size_t n);
+/// Copy 2N weights out. @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE (n < 2N).
+CPG_API cpg_status cpg_lwr_get_weights(const cpg_lwr *lwr, cpg_scalar *w, size_t n);
+
+#endif /* CPG_LWR_H */

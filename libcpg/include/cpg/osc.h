@@ -1,0 +1,81 @@
+/// @file osc.h
+/// Canonical rhythmic system (the phase oscillator of one DMP), its phase reset
+/// and the step-to-step frequency update.
+///
+/// Nakanishi et al. 2004, eqs (1)-(3), (18)-(20):
+///   tau * phi_dot = 1          -> phi_dot = omega, omega = 1/tau     (1), (3)
+///   tau * r_dot   = -mu (r - r0)                                     (2)
+///   v = [r cos(phi), r sin(phi)]                 amplitude signal
+///   phi <- phi_hs at heel strike                 phase reset          (18)
+///   omega^{n+1} = omega^n + K (omega_meas - omega^n)                  (19)
+///   omega_meas  = pi / T_step                                        (20)
+/// The phase is kept wrapped in [0, 2pi) so float resolution does not decay
+/// over long runs.
+///
+/// | parameter | default | unit    |
+/// |-----------|---------|---------|
+/// | omega     | 2pi/1.17| rad/s   |
+/// | r0        | 1       | -       |
+/// | mu        | 1       | -       |
+/// | phi0      | 0       | rad     |
+///
+/// Fixed-point behavior: phi in [0, 2pi), omega up to 32767 rad/s, r up to
+/// 32767; Euler steps of dt = 1 ms are exact to one LSB (1.5e-5) per step.
+#ifndef CPG_OSC_H
+#define CPG_OSC_H
+
+#include "cpg/scalar.h"
+
+/// Parameters of one phase oscillator. Start from cpg_osc_default_def().
+typedef struct cpg_osc_def
+{
+    cpg_scalar omega; ///< Initial natural frequency, > 0 [rad/s].
+    cpg_scalar r0;    ///< Relative amplitude the amplitude r converges to, >= 0 [-].
+    cpg_scalar mu;    ///< Amplitude convergence gain, > 0 [-].
+    cpg_scalar phi0;  ///< Initial phase, wrapped into [0, 2pi) [rad].
+    cpg_scalar r_init;///< Initial amplitude r(0), >= 0 [-].
+    uint32_t internal_cookie; ///< Set by cpg_osc_default_def(); do not touch.
+} cpg_osc_def;
+
+/// One phase oscillator. Read the documented fields only.
+typedef struct cpg_osc
+{
+    cpg_scalar phi;   ///< Phase in [0, 2pi) [rad].
+    cpg_scalar r;     ///< Amplitude [-].
+    cpg_scalar omega; ///< Frequency [rad/s].
+    cpg_scalar r0;    ///< Target amplitude [-].
+    cpg_scalar mu;    ///< Amplitude gain [-].
+    cpg_osc_def def;  ///< Copy of the def (for reset).
+} cpg_osc;
+
+/// Default parameters (omega = 2pi/1.17 s, r0 = 1, mu = 1, phi0 = 0).
+CPG_API cpg_osc_def cpg_osc_default_def(void);
+/// Initialise from a def.
+/// @return CPG_OK, CPG_ERR_ARG (NULL, bad cookie, omega <= 0, r0 < 0, mu <= 0),
+///         CPG_ERR_NUMERIC (non-finite field).
+CPG_API cpg_status cpg_osc_init(cpg_osc *osc, const cpg_osc_def *def);
+/// Back to the post-init state.
+CPG_API void cpg_osc_reset(cpg_osc *osc);
+/// Advance phase and amplitude by dt (explicit Euler on r, exact on phi).
+/// @param[in] dt step, > 0 [s]
+/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC (dt not finite).
+CPG_API cpg_status cpg_osc_step(cpg_osc *osc, cpg_scalar dt);
+/// Set the phase (phase reset, eq 18) [rad]; wrapped into [0, 2pi).
+CPG_API cpg_status cpg_osc_reset_phase(cpg_osc *osc, cpg_scalar phi);
+/// Set the frequency, > 0 [rad/s].
+CPG_API cpg_status cpg_osc_set_omega(cpg_osc *osc, cpg_scalar omega);
+/// Set the target amplitude r0, >= 0 [-].
+CPG_API cpg_status cpg_osc_set_r0(cpg_osc *osc, cpg_scalar r0);
+
+/// Eq (19): new frequency estimate after one step,
+/// omega_out = omega_hat + K (omega_meas - omega_hat), with omega_meas = pi / T_step (eq 20).
+/// @param[in] omega_hat current estimate, > 0 [rad/s]
+/// @param[in] omega_meas measured frequency, > 0 [rad/s]
+/// @param[in] K gain in [0, 1] [-]
+/// @param[out] omega_out new estimate [rad/s]
+/// @return CPG_OK, CPG_ERR_ARG (K out of range, a frequency <= 0, NULL),
+///         CPG_ERR_NUMERIC (non-finite input).
+CPG_API cpg_status cpg_osc_update_omega(cpg_scalar omega_hat, cpg_scalar omega_meas, cpg_scalar K,
+                                        cpg_scalar *omega_out);
+
+#endif /* CPG_OSC_H */

@@ -1,0 +1,50 @@
+/// @file pd.h
+/// Low-gain PD tracking of one joint with a torque limit.
+///
+/// Nakanishi et al. 2004, Table II (law form: PAPER.md 1.8):
+///   tau = clamp(Kp (theta_d - theta) + Kd (thetadot_d - thetadot), -tau_max, tau_max)
+///
+/// | parameter | default | unit      |
+/// |-----------|---------|-----------|
+/// | kp        | 8       | N m/rad   |
+/// | kd        | 0.05    | N m s/rad |
+/// | tau_max   | 3       | N m       |
+///
+/// Fixed-point behavior: torques within +-32768 N m; the product saturates.
+#ifndef CPG_PD_H
+#define CPG_PD_H
+
+#include "cpg/scalar.h"
+
+/// Gains of one joint. Start from cpg_pd_default_def().
+typedef struct cpg_pd_def
+{
+    cpg_scalar kp;      ///< Position gain, >= 0 [N m/rad].
+    cpg_scalar kd;      ///< Velocity gain, >= 0 [N m s/rad].
+    cpg_scalar tau_max; ///< Torque limit, > 0 [N m].
+    uint32_t internal_cookie; ///< Set by cpg_pd_default_def(); do not touch.
+} cpg_pd_def;
+
+/// One joint's tracker with its statistics.
+typedef struct cpg_pd
+{
+    cpg_scalar tau;        ///< Last torque command [N m].
+    cpg_scalar tau_peak;   ///< Largest |torque| requested before the clamp [N m].
+    uint32_t n_saturated;  ///< Ticks in which the limit was hit [-].
+    cpg_pd_def def;        ///< Copy of the def.
+} cpg_pd;
+
+/// Defaults: the paper's hip gains (kp 8, kd 0.05), tau_max 3.
+CPG_API cpg_pd_def cpg_pd_default_def(void);
+/// @return CPG_OK, CPG_ERR_ARG (NULL, cookie, negative gain, tau_max <= 0), CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_pd_init(cpg_pd *pd, const cpg_pd_def *def);
+/// Clear the last torque and the statistics.
+CPG_API void cpg_pd_reset(cpg_pd *pd);
+/// Compute the torque.
+/// @param[in] q_des [rad] @param[in] qd_des [rad/s] @param[in] q [rad] @param[in] qd [rad/s]
+/// @param[out] tau torque command [N m]
+/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC (non-finite input).
+CPG_API cpg_status cpg_pd_step(cpg_pd *pd, cpg_scalar q_des, cpg_scalar qd_des, cpg_scalar q,
+                               cpg_scalar qd, cpg_scalar *tau);
+
+#endif /* CPG_PD_H */

@@ -1,0 +1,342 @@
+#include "cpg/controller.h"
+
+#include "core.h"
+
+#include <string.h>
+
+/* Pre-run grid for placing the DMPs on their limit cycle: phase steps per period. */
+#define CYCLE_STEPS 1000
+#define CYCLE_PERIODS 3
+
+static int type_of(int joint)
+{
+    return (joint == CPG_JOINT_L_HIP || joint == CPG_JOINT_R_HIP) ? CPG_TYPE_HIP : CPG_TYPE_KNEE;
+}
+
+static int leg_of(int joint)
+{
+    return joint < CPG_JOINT_R_HIP ? CPG_LEG_LEFT : CPG_LEG_RIGHT;
+}
+
+size_t cpg_controller_storage_len(int n_basis, bool learn)
+{
+    size_t n = cpg_lwr_storage_len(n_basis, learn);
+    return 2u * n;
+}
+
+cpg_controller_def cpg_controller_default_def(void)
+{
+    cpg_controller_def d;
+    memset(&d, 0, sizeof d);
+    d.lwr = cpg_lwr_default_def();
+    d.lwr.learn = false;
+    d.weights[CPG_TYPE_HIP] = NULL;
+    d.weights[CPG_TYPE_KNEE] = NULL;
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+        d.dmp[t] = cpg_dmp_default_def();
+    d.dmp[CPG_TYPE_HIP].y_m = CPG_S(0.0); /* Table II */
+    d.dmp[CPG_TYPE_KNEE].y_m = CPG_S(0.35);
+    d.sign[CPG_TYPE_HIP] = CPG_S(-1.0); /* footnote 3 */
+    d.sign[CPG_TYPE_KNEE] = CPG_S(1.0);
+    d.gait = cpg_gait_default_def();
+    d.gait.r0 = CPG_S(0.7); /* Table II */
+    d.pd[CPG_TYPE_HIP] = cpg_pd_default_def();
+    d.pd[CPG_TYPE_KNEE] = cpg_pd_default_def();
+    d.pd[CPG_TYPE_KNEE].kp = CPG_S(6.0);
+    d.startup_duration = CPG_S(0.5);
+    d.startup_knee_lift = CPG_S(0.4);
+    d.startup_timeout = CPG_S(0.5);
+    d.startup_leg = CPG_LEG_LEFT;
+    d.q_limit = CPG_S(6.28318530717959);
+    d.dt_max = CPG_S(0.02);
+    d.internal_cookie = CPG_COOKIE;
+    return d;
+}
+
+/* Run the DMP of one joint type over whole periods on a fixed phase grid and
+ * record (y, z) at phase 0 and pi. The limit cycle does not depend on omega. */
+static cpg_status controller_find_cycle(cpg_controller *ctl, int type)
+{
+    cpg_dmp dmp;
+    cpg_osc osc;
+    cpg_osc_def od = cpg_osc_default_def();
+    od.omega = CPG_S(1.0);
+    od.r0 = ctl->def.gait.r0;
+    od.r_init = ctl->def.gait.r0;
+    cpg_status s = cpg_osc_init(&osc, &od);
+    if (s == CPG_OK)
+    {
+        cpg_dmp_def dd = ctl->def.dmp[type];
+        dd.y0 = dd.y_m;
+        s = cpg_dmp_init(&dmp, &dd, &ctl->lwr[type]);
+    }
+    const cpg_scalar dphi = cpg_div(CPG_TWO_PI, cpg_from_int(CYCLE_STEPS));
+    for (int i = 0; i < CYCLE_PERIODS * CYCLE_STEPS && s == CPG_OK; ++i)
+    {
+        if (i == (CYCLE_PERIODS - 1) * CYCLE_STEPS + CYCLE_STEPS / 2)
+        {
+            ctl->cycle_y[type][1] = dmp.y;
+            ctl->cycle_z[type][1] = dmp.z;
+        }
+        /* exact phase on the grid, so period ends land on phase 0 */
+        osc.phi = cpg_mul(cpg_from_int(i % CYCLE_STEPS), dphi);
+        s = cpg_dmp_step(&dmp, &osc, dphi);
+    }
+    if (s == CPG_OK)
+    {
+        ctl->cycle_y[type][0] = dmp.y;
+        ctl->cycle_z[type][0] = dmp.z;
+    }
+    return s;
+}
+
+static bool controller_def_valid(const cpg_controller_def *d)
+{
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+        if (d->sign[t] != CPG_S(1.0) && d->sign[t] != CPG_S(-1.0))
+            return false;
+    if (d->startup_leg != CPG_LEG_LEFT && d->startup_leg != CPG_LEG_RIGHT)
+        return false;
+    return d->startup_duration >= CPG_S(0.0) && d->startup_timeout >= CPG_S(0.0) &&
+           d->q_limit > CPG_S(0.0) && d->dt_max > CPG_S(0.0);
+}
+
+cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *def,
+                               cpg_scalar *storage, size_t storage_len)
+{
+    CPG_CHECK(ctl != NULL && def != NULL && storage != NULL, CPG_ERR_ARG);
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    if (!cpg_isfinite(def->startup_duration) || !cpg_isfinite(def->startup_knee_lift) ||
+        !cpg_isfinite(def->startup_timeout) || !cpg_isfinite(def->q_limit) ||
+        !cpg_isfinite(def->dt_max))
+        return CPG_ERR_NUMERIC;
+    if (!controller_def_valid(def))
+        return CPG_ERR_ARG;
+    const size_t per = cpg_lwr_storage_len(def->lwr.n_basis, def->lwr.learn);
+    if (per == 0)
+        return CPG_ERR_ARG;
+    if (storage_len < 2u * per)
+        return CPG_ERR_STORAGE;
+    const size_t n_w = 2u * (size_t)def->lwr.n_basis;
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+        if (def->weights[t] != NULL && !cpg_all_finite(def->weights[t], (int)n_w))
+            return CPG_ERR_NUMERIC;
+
+    /* Build into a local copy so a failing def leaves *ctl untouched. */
+    cpg_controller c;
+    memset(&c, 0, sizeof c);
+    c.def = *def;
+    cpg_status s = cpg_gait_init(&c.gait, &def->gait);
+    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
+        s = cpg_pd_init(&c.pd[t], &def->pd[t]);
+    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
+    {
+        cpg_dmp probe;
+        s = cpg_lwr_init(&c.lwr[t], &def->lwr, storage + (size_t)t * per, per);
+        if (s == CPG_OK)
+            s = cpg_dmp_init(&probe, &def->dmp[t], &c.lwr[t]);
+        if (s == CPG_OK && def->weights[t] != NULL)
+            s = cpg_lwr_set_weights(&c.lwr[t], def->weights[t], n_w);
+        if (s == CPG_OK)
+            s = controller_find_cycle(&c, t);
+    }
+    if (s != CPG_OK)
+        return s;
+    c.def.weights[0] = NULL; /* not kept: the weights live in storage now */
+    c.def.weights[1] = NULL;
+    *ctl = c;
+    cpg_controller_reset(ctl);
+    return CPG_OK;
+}
+
+void cpg_controller_reset(cpg_controller *ctl)
+{
+    if (ctl == NULL)
+        return;
+    cpg_gait_reset(&ctl->gait);
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        const int t = type_of(j);
+        const int ph = leg_of(j) == CPG_LEG_LEFT ? 0 : 1; /* gait starts left at 0, right at pi */
+        cpg_dmp_def dd = ctl->def.dmp[t];
+        dd.y0 = ctl->cycle_y[t][ph];
+        dd.z0 = ctl->cycle_z[t][ph];
+        (void)cpg_dmp_init(&ctl->dmp[j], &dd, &ctl->lwr[t]);
+        (void)cpg_dmp_init(&ctl->teacher[j], &dd, &ctl->lwr[t]);
+        (void)cpg_pd_init(&ctl->pd[j], &ctl->def.pd[t]);
+        ctl->q_start[j] = CPG_S(0.0);
+    }
+    ctl->time = CPG_S(0.0);
+    ctl->started = false;
+    ctl->lead_lifted = false;
+    ctl->mode = ctl->def.startup_duration > CPG_S(0.0) ? CPG_MODE_STARTUP : CPG_MODE_WALK;
+}
+
+static cpg_status controller_check_sensors(const cpg_controller *ctl, const cpg_sensors *in,
+                                           cpg_scalar dt)
+{
+    if (!cpg_isfinite(dt) || !cpg_all_finite(in->q, CPG_JOINT_COUNT) ||
+        !cpg_all_finite(in->qd, CPG_JOINT_COUNT))
+        return CPG_ERR_NUMERIC;
+    if (dt <= CPG_S(0.0) || dt > ctl->def.dt_max)
+        return CPG_ERR_ARG;
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        if (cpg_abs(in->q[j]) > ctl->def.q_limit)
+            return CPG_ERR_ARG;
+    return CPG_OK;
+}
+
+/* Place every DMP on its limit cycle at the phase its leg is reset to. */
+static void controller_enter_walk(cpg_controller *ctl, int leg)
+{
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        const int t = type_of(j);
+        const int ph = leg_of(j) == leg ? 0 : 1;
+        (void)cpg_dmp_set_state(&ctl->dmp[j], ctl->cycle_y[t][ph], ctl->cycle_z[t][ph]);
+        (void)cpg_dmp_set_state(&ctl->teacher[j], ctl->cycle_y[t][ph], ctl->cycle_z[t][ph]);
+    }
+    ctl->mode = CPG_MODE_WALK;
+}
+
+/* Start-up: minimum-jerk move to the heel-strike posture; returns true when the
+ * CPG should take over (touchdown of the lifted leading foot, or timeout). */
+static bool controller_startup(cpg_controller *ctl, const cpg_sensors *in, cpg_output *out)
+{
+    const cpg_controller_def *d = &ctl->def;
+    const int lead = d->startup_leg;
+    const cpg_scalar T = d->startup_duration;
+    const cpg_scalar s = cpg_clamp(cpg_div(ctl->time, T), CPG_S(0.0), CPG_S(1.0));
+    const cpg_scalar s2 = cpg_mul(s, s), s3 = cpg_mul(s2, s);
+    /* 10 s^3 - 15 s^4 + 6 s^5 and its time derivative */
+    const cpg_scalar b =
+        cpg_mul(s3, cpg_add(CPG_S(10.0), cpg_mul(s, cpg_sub(cpg_mul(CPG_S(6.0), s), CPG_S(15.0)))));
+    const cpg_scalar in_move = (ctl->time < T) ? CPG_S(1.0) : CPG_S(0.0);
+    const cpg_scalar bd = cpg_mul(in_move, cpg_div(cpg_mul(CPG_S(30.0), cpg_mul(s2, cpg_mul(cpg_sub(CPG_S(1.0), s), cpg_sub(CPG_S(1.0), s)))), T));
+    const cpg_scalar bump = cpg_sin(cpg_mul(CPG_PI, s));
+    const cpg_scalar bump_d = cpg_mul(in_move, cpg_div(cpg_mul(CPG_PI, cpg_cos(cpg_mul(CPG_PI, s))), T));
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        const int t = type_of(j);
+        const int ph = leg_of(j) == lead ? 0 : 1;
+        const cpg_scalar target = cpg_mul(d->sign[t], ctl->cycle_y[t][ph]);
+        const cpg_scalar span = cpg_sub(target, ctl->q_start[j]);
+        cpg_scalar qd = cpg_add(ctl->q_start[j], cpg_mul(b, span));
+        cpg_scalar qdd = cpg_mul(bd, span);
+        if (t == CPG_TYPE_KNEE && leg_of(j) == lead)
+        {
+            qd = cpg_add(qd, cpg_mul(d->startup_knee_lift, bump));
+            qdd = cpg_add(qdd, cpg_mul(d->startup_knee_lift, bump_d));
+        }
+        out->q_des[j] = qd;
+        out->qd_des[j] = qdd;
+    }
+    if (!in->contact[lead])
+        ctl->lead_lifted = true;
+    const bool touchdown = ctl->lead_lifted && in->contact[lead] &&
+                           ctl->time >= cpg_mul(CPG_S(0.5), T);
+    return touchdown || ctl->time >= cpg_add(T, d->startup_timeout);
+}
+
+cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, cpg_scalar dt,
+                               cpg_output *out)
+{
+    CPG_CHECK(ctl != NULL && sensors != NULL && out != NULL, CPG_ERR_ARG);
+    memset(out, 0, sizeof *out);
+    out->heel_strike = CPG_LEG_NONE;
+    out->mode = ctl->mode;
+    if (ctl->mode == CPG_MODE_FAULT)
+        return CPG_ERR_STATE;
+    cpg_status s = controller_check_sensors(ctl, sensors, dt);
+    if (s != CPG_OK)
+        return s;
+    if (!ctl->started)
+    {
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+            ctl->q_start[j] = sensors->q[j];
+        ctl->started = true;
+    }
+
+    if (ctl->mode == CPG_MODE_STARTUP && controller_startup(ctl, sensors, out))
+    {
+        cpg_gait_event ev;
+        /* the touchdown of the leading leg is the CPG's first heel strike */
+        s = cpg_gait_heel_strike(&ctl->gait, ctl->def.startup_leg, &ev);
+        ctl->gait.contact_prev[0] = sensors->contact[0];
+        ctl->gait.contact_prev[1] = sensors->contact[1];
+        controller_enter_walk(ctl, ctl->def.startup_leg);
+        out->heel_strike = ev.heel_strike;
+    }
+    if (ctl->mode == CPG_MODE_WALK && s == CPG_OK)
+    {
+        cpg_gait_event ev;
+        s = cpg_gait_step(&ctl->gait, sensors->contact, dt, &ev);
+        if (ev.heel_strike != CPG_LEG_NONE)
+        {
+            out->heel_strike = ev.heel_strike;
+            out->t_step = ev.t_step;
+            out->phi_before = ev.phi_before;
+        }
+        for (int j = 0; j < CPG_JOINT_COUNT && s == CPG_OK; ++j)
+        {
+            const int t = type_of(j);
+            const cpg_scalar sign = ctl->def.sign[t];
+            s = cpg_dmp_step(&ctl->dmp[j], &ctl->gait.osc[j], dt);
+            out->q_des[j] = cpg_mul(sign, ctl->dmp[j].y);
+            out->qd_des[j] = cpg_mul(sign, ctl->dmp[j].ydot);
+            if (s == CPG_OK && ctl->def.lwr.learn)
+            {
+                /* kinesthetic teaching: the measured motion is the demonstration */
+                cpg_scalar f_target;
+                s = cpg_dmp_teach(&ctl->teacher[j], cpg_mul(sign, sensors->q[j]),
+                                  cpg_mul(sign, sensors->qd[j]), ctl->gait.omega_hat, dt,
+                                  &f_target);
+                if (s == CPG_OK)
+                    s = cpg_lwr_update(&ctl->lwr[t], ctl->gait.osc[j].phi, ctl->gait.osc[j].r,
+                                       f_target);
+            }
+        }
+    }
+    for (int j = 0; j < CPG_JOINT_COUNT && s == CPG_OK; ++j)
+        s = cpg_pd_step(&ctl->pd[j], out->q_des[j], out->qd_des[j], sensors->q[j], sensors->qd[j],
+                        &out->torque[j]);
+    if (s != CPG_OK)
+    {
+        /* inputs were valid, so the internal state went bad: safe stop */
+        ctl->mode = CPG_MODE_FAULT;
+        memset(out->torque, 0, sizeof out->torque);
+        out->mode = ctl->mode;
+        return CPG_ERR_NUMERIC;
+    }
+    ctl->time = cpg_add(ctl->time, dt);
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        out->phi[j] = ctl->gait.osc[j].phi;
+    out->omega_hat = ctl->gait.omega_hat;
+    out->steps = ctl->gait.steps;
+    out->mode = ctl->mode;
+    return CPG_OK;
+}
+
+cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_scalar *w, size_t n)
+{
+    CPG_CHECK(ctl != NULL && w != NULL, CPG_ERR_ARG);
+    if (type != CPG_TYPE_HIP && type != CPG_TYPE_KNEE)
+        return CPG_ERR_ARG;
+    cpg_status s = cpg_lwr_set_weights(&ctl->lwr[type], w, n);
+    if (s == CPG_OK)
+        s = controller_find_cycle(ctl, type);
+    return s;
+}
+
+cpg_status cpg_controller_run(cpg_controller *ctl, const cpg_sensors *sensors, cpg_scalar dt,
+                              size_t n, cpg_output *out)
+{
+    CPG_CHECK(ctl != NULL && sensors != NULL && out != NULL, CPG_ERR_ARG);
+    for (size_t i = 0; i < n; ++i)
+    {
+        cpg_status s = cpg_controller_tick(ctl, &sensors[i], dt, &out[i]);
+        if (s != CPG_OK)
+            return s;
+    }
+    return CPG_OK;
+}

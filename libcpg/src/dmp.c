@@ -1,0 +1,144 @@
+#include "cpg/dmp.h"
+
+cpg_dmp_def cpg_dmp_default_def(void)
+{
+    cpg_dmp_def d;
+    d.alpha_z = CPG_S(25.0); /* rcp.m, critically damped with beta = alpha/4 */
+    d.beta_z = CPG_S(6.25);
+    d.y_m = CPG_S(0.0);
+    d.y0 = CPG_S(0.0);
+    d.z0 = CPG_S(0.0);
+    d.target = CPG_DMP_TARGET_EXACT;
+    d.internal_cookie = CPG_COOKIE;
+    return d;
+}
+
+cpg_status cpg_dmp_init(cpg_dmp *dmp, const cpg_dmp_def *def, const cpg_lwr *lwr)
+{
+    CPG_CHECK(dmp != NULL && def != NULL && lwr != NULL, CPG_ERR_ARG);
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    if (!cpg_isfinite(def->alpha_z) || !cpg_isfinite(def->beta_z) || !cpg_isfinite(def->y_m) ||
+        !cpg_isfinite(def->y0) || !cpg_isfinite(def->z0))
+        return CPG_ERR_NUMERIC;
+    if (def->alpha_z <= CPG_S(0.0) || def->beta_z <= CPG_S(0.0))
+        return CPG_ERR_ARG;
+    if (def->target != CPG_DMP_TARGET_EXACT && def->target != CPG_DMP_TARGET_EQ8)
+        return CPG_ERR_ARG;
+    dmp->def = *def;
+    dmp->lwr = lwr;
+    cpg_dmp_reset(dmp);
+    return CPG_OK;
+}
+
+void cpg_dmp_reset(cpg_dmp *dmp)
+{
+    if (dmp == NULL)
+        return;
+    dmp->y = dmp->def.y0;
+    dmp->z = dmp->def.z0;
+    dmp->ydot = CPG_S(0.0);
+    dmp->f = CPG_S(0.0);
+    dmp->y_m = dmp->def.y_m;
+}
+
+/* z_dot * tau = alpha (beta (y_m - y) - z) */
+static cpg_scalar dmp_z_rate(const cpg_dmp *dmp, cpg_scalar y, cpg_scalar z)
+{
+    return cpg_mul(dmp->def.alpha_z, cpg_sub(cpg_mul(dmp->def.beta_z, cpg_sub(dmp->y_m, y)), z));
+}
+
+cpg_status cpg_dmp_step(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar dt)
+{
+    CPG_CHECK(dmp != NULL && osc != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(dt))
+        return CPG_ERR_NUMERIC;
+    if (dt <= CPG_S(0.0))
+        return CPG_ERR_ARG;
+    cpg_scalar f;
+    cpg_status s = cpg_lwr_predict(dmp->lwr, osc->phi, osc->r, &f);
+    if (s != CPG_OK)
+        return s;
+    const cpg_scalar w_dt = cpg_mul(osc->omega, dt);
+    const cpg_scalar ydot = cpg_mul(osc->omega, cpg_add(dmp->z, f));
+    const cpg_scalar y = cpg_add(dmp->y, cpg_mul(w_dt, cpg_add(dmp->z, f)));
+    const cpg_scalar z = cpg_add(dmp->z, cpg_mul(w_dt, dmp_z_rate(dmp, dmp->y, dmp->z)));
+    if (!cpg_isfinite(y) || !cpg_isfinite(z) || !cpg_isfinite(ydot))
+        return CPG_ERR_NUMERIC;
+    dmp->y = y;
+    dmp->z = z;
+    dmp->ydot = ydot;
+    dmp->f = f;
+    return CPG_OK;
+}
+
+cpg_status cpg_dmp_teach(cpg_dmp *dmp, cpg_scalar y_demo, cpg_scalar ydot_demo, cpg_scalar omega,
+                         cpg_scalar dt, cpg_scalar *f_target)
+{
+    CPG_CHECK(dmp != NULL && f_target != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(y_demo) || !cpg_isfinite(ydot_demo) || !cpg_isfinite(omega) ||
+        !cpg_isfinite(dt))
+        return CPG_ERR_NUMERIC;
+    if (omega <= CPG_S(0.0) || dt <= CPG_S(0.0))
+        return CPG_ERR_ARG;
+    const cpg_scalar tau_ydot = cpg_div(ydot_demo, omega);
+    cpg_scalar f;
+    if (dmp->def.target == CPG_DMP_TARGET_EXACT)
+        f = cpg_sub(tau_ydot, dmp->z);
+    else
+        f = cpg_sub(tau_ydot, cpg_mul(dmp->def.beta_z, cpg_sub(dmp->y_m, y_demo)));
+    const cpg_scalar z =
+        cpg_add(dmp->z, cpg_mul(cpg_mul(omega, dt), dmp_z_rate(dmp, y_demo, dmp->z)));
+    if (!cpg_isfinite(f) || !cpg_isfinite(z))
+        return CPG_ERR_NUMERIC;
+    *f_target = f;
+    dmp->z = z;
+    dmp->y = y_demo;
+    dmp->ydot = ydot_demo;
+    dmp->f = f;
+    return CPG_OK;
+}
+
+cpg_status cpg_dmp_set_state(cpg_dmp *dmp, cpg_scalar y, cpg_scalar z)
+{
+    CPG_CHECK(dmp != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(y) || !cpg_isfinite(z))
+        return CPG_ERR_NUMERIC;
+    dmp->y = y;
+    dmp->z = z;
+    return CPG_OK;
+}
+
+cpg_status cpg_dmp_set_offset(cpg_dmp *dmp, cpg_scalar y_m)
+{
+    CPG_CHECK(dmp != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(y_m))
+        return CPG_ERR_NUMERIC;
+    dmp->y_m = y_m;
+    return CPG_OK;
+}
+
+cpg_status cpg_dmp_run(cpg_dmp *dmp, cpg_osc *osc, cpg_scalar dt, size_t n, cpg_scalar *y,
+                       cpg_scalar *ydot, cpg_scalar *phi)
+{
+    CPG_CHECK(dmp != NULL && osc != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(dt))
+        return CPG_ERR_NUMERIC;
+    if (dt <= CPG_S(0.0))
+        return CPG_ERR_ARG;
+    for (size_t i = 0; i < n; ++i)
+    {
+        /* the DMP sees the phase at the start of the step, then the phase advances */
+        cpg_status s = cpg_dmp_step(dmp, osc, dt);
+        if (s == CPG_OK)
+            s = cpg_osc_step(osc, dt);
+        if (s != CPG_OK)
+            return s;
+        if (y != NULL)
+            y[i] = dmp->y;
+        if (ydot != NULL)
+            ydot[i] = dmp->ydot;
+        if (phi != NULL)
+            phi[i] = osc->phi;
+    }
+    return CPG_OK;
+}

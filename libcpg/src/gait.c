@@ -1,0 +1,171 @@
+#include "cpg/gait.h"
+
+cpg_gait_def cpg_gait_default_def(void)
+{
+    cpg_gait_def d;
+    d.omega0 = CPG_S(4.78); /* paper section V-B */
+    d.K = CPG_S(0.5);
+    d.adapt = true;
+    d.r0 = CPG_S(1.0);
+    d.mu = CPG_S(1.0);
+    d.refractory_s = CPG_S(0.1);
+    d.meas_ratio_max = CPG_S(2.0);
+    d.omega_min = CPG_S(1.0);
+    d.omega_max = CPG_S(40.0);
+    d.alternate = true;
+    d.internal_cookie = CPG_COOKIE;
+    return d;
+}
+
+static int leg_of(int joint)
+{
+    return joint < CPG_JOINT_R_HIP ? CPG_LEG_LEFT : CPG_LEG_RIGHT;
+}
+
+cpg_status cpg_gait_init(cpg_gait *gait, const cpg_gait_def *def)
+{
+    CPG_CHECK(gait != NULL && def != NULL, CPG_ERR_ARG);
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    if (!cpg_isfinite(def->omega0) || !cpg_isfinite(def->K) || !cpg_isfinite(def->r0) ||
+        !cpg_isfinite(def->mu) || !cpg_isfinite(def->refractory_s) ||
+        !cpg_isfinite(def->meas_ratio_max) || !cpg_isfinite(def->omega_min) ||
+        !cpg_isfinite(def->omega_max))
+        return CPG_ERR_NUMERIC;
+    if (def->omega0 <= CPG_S(0.0) || def->K < CPG_S(0.0) || def->K > CPG_S(1.0) ||
+        def->r0 < CPG_S(0.0) || def->mu <= CPG_S(0.0) || def->refractory_s < CPG_S(0.0) ||
+        (def->meas_ratio_max != CPG_S(0.0) && def->meas_ratio_max <= CPG_S(1.0)) ||
+        def->omega_min <= CPG_S(0.0) || def->omega_max <= def->omega_min)
+        return CPG_ERR_ARG;
+    gait->def = *def;
+    cpg_gait_reset(gait);
+    return CPG_OK;
+}
+
+void cpg_gait_reset(cpg_gait *gait)
+{
+    if (gait == NULL)
+        return;
+    const cpg_gait_def *d = &gait->def;
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        cpg_osc_def od = cpg_osc_default_def();
+        od.omega = d->omega0;
+        od.r0 = d->r0;
+        od.r_init = d->r0;
+        od.mu = d->mu;
+        od.phi0 = leg_of(j) == CPG_LEG_LEFT ? CPG_S(0.0) : CPG_PI;
+        (void)cpg_osc_init(&gait->osc[j], &od); /* def validated in cpg_gait_init */
+    }
+    gait->omega_hat = d->omega0;
+    gait->t_since_strike = CPG_S(0.0);
+    gait->time = CPG_S(0.0);
+    gait->stance_leg = CPG_LEG_NONE;
+    gait->steps = 0;
+    gait->contact_prev[0] = false;
+    gait->contact_prev[1] = false;
+}
+
+/* pi / t_step, clamped (see the header). t_step > 0. */
+static cpg_scalar gait_omega_meas(const cpg_gait *gait, cpg_scalar t_step)
+{
+    const cpg_gait_def *d = &gait->def;
+    cpg_scalar w = cpg_div(CPG_PI, t_step);
+    if (d->meas_ratio_max > CPG_S(0.0))
+        w = cpg_clamp(w, cpg_div(gait->omega_hat, d->meas_ratio_max),
+                      cpg_mul(gait->omega_hat, d->meas_ratio_max));
+    return cpg_clamp(w, d->omega_min, d->omega_max);
+}
+
+cpg_status cpg_gait_heel_strike(cpg_gait *gait, int leg, cpg_gait_event *event)
+{
+    CPG_CHECK(gait != NULL, CPG_ERR_ARG);
+    if (leg != CPG_LEG_LEFT && leg != CPG_LEG_RIGHT)
+        return CPG_ERR_ARG;
+    cpg_gait_event ev;
+    ev.heel_strike = leg;
+    ev.t_step = CPG_S(0.0);
+    ev.omega_meas = CPG_S(0.0);
+    ev.phi_before = gait->osc[leg == CPG_LEG_LEFT ? CPG_JOINT_L_HIP : CPG_JOINT_R_HIP].phi;
+    cpg_scalar omega = gait->omega_hat;
+    if (gait->stance_leg != CPG_LEG_NONE)
+    {
+        if (gait->t_since_strike <= CPG_S(0.0))
+            return CPG_ERR_NUMERIC; /* a heel-strike interval of zero */
+        ev.t_step = gait->t_since_strike;
+        ev.omega_meas = gait_omega_meas(gait, ev.t_step);
+        if (gait->def.adapt)
+        {
+            cpg_status s = cpg_osc_update_omega(omega, ev.omega_meas, gait->def.K, &omega);
+            if (s != CPG_OK)
+                return s;
+        }
+    }
+    /* commit */
+    gait->omega_hat = omega;
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        gait->osc[j].phi = (leg_of(j) == leg) ? CPG_S(0.0) : CPG_PI; /* (18), Table II */
+        gait->osc[j].omega = omega;
+    }
+    gait->stance_leg = leg;
+    gait->t_since_strike = CPG_S(0.0);
+    ++gait->steps;
+    if (event != NULL)
+        *event = ev;
+    return CPG_OK;
+}
+
+cpg_status cpg_gait_step(cpg_gait *gait, const bool *contact, cpg_scalar dt, cpg_gait_event *event)
+{
+    CPG_CHECK(gait != NULL && contact != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(dt))
+        return CPG_ERR_NUMERIC;
+    if (dt <= CPG_S(0.0))
+        return CPG_ERR_ARG;
+    cpg_gait_event ev;
+    ev.heel_strike = CPG_LEG_NONE;
+    ev.t_step = CPG_S(0.0);
+    ev.omega_meas = CPG_S(0.0);
+    ev.phi_before = CPG_S(0.0);
+
+    int strike = CPG_LEG_NONE;
+    const bool first = gait->stance_leg == CPG_LEG_NONE;
+    if (first || gait->t_since_strike >= gait->def.refractory_s)
+    {
+        for (int leg = 0; leg < CPG_LEG_COUNT && strike == CPG_LEG_NONE; ++leg)
+        {
+            bool touchdown = contact[leg] && !gait->contact_prev[leg];
+            bool is_swing = !gait->def.alternate || leg != gait->stance_leg;
+            if (touchdown && is_swing)
+                strike = leg;
+        }
+    }
+    if (strike != CPG_LEG_NONE)
+    {
+        cpg_status s = cpg_gait_heel_strike(gait, strike, &ev);
+        if (s != CPG_OK)
+            return s;
+    }
+    gait->contact_prev[0] = contact[0];
+    gait->contact_prev[1] = contact[1];
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        (void)cpg_osc_step(&gait->osc[j], dt); /* dt validated above */
+    gait->t_since_strike = cpg_add(gait->t_since_strike, dt);
+    gait->time = cpg_add(gait->time, dt);
+    if (event != NULL)
+        *event = ev;
+    return CPG_OK;
+}
+
+cpg_status cpg_gait_set_omega(cpg_gait *gait, cpg_scalar omega)
+{
+    CPG_CHECK(gait != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(omega))
+        return CPG_ERR_NUMERIC;
+    if (omega <= CPG_S(0.0))
+        return CPG_ERR_ARG;
+    gait->omega_hat = omega;
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        gait->osc[j].omega = omega;
+    return CPG_OK;
+}

@@ -1,0 +1,333 @@
+#include "cpg/lwr.h"
+
+#include "core.h"
+
+#include <string.h>
+
+size_t cpg_lwr_storage_len(int n_basis, bool learn)
+{
+    if (n_basis < 2 || n_basis > CPG_LWR_MAX_BASIS)
+        return 0;
+    return CPG_LWR_STORAGE_LEN(n_basis, learn);
+}
+
+cpg_lwr_def cpg_lwr_default_def(void)
+{
+    cpg_lwr_def d;
+    d.n_basis = 25;
+    d.kernel = CPG_KERNEL_VON_MISES;
+    d.h = CPG_S(62.5); /* 2.5 N, PAPER.md 1.3 */
+    d.psi_min = CPG_S(0.001);
+    d.learn = true;
+    d.lambda = CPG_S(1.0);
+    d.p0 = CPG_S(10000.0);
+    d.internal_cookie = CPG_COOKIE;
+    return d;
+}
+
+/* Kernels whose activation can reach psi_min lie within d_max of phi; phi is
+ * within dc/2 of the nearest centre, so n_half = floor(d_max/dc + 1/2), at least 1. */
+static int lwr_window_half(const cpg_lwr_def *def, cpg_scalar dc)
+{
+    cpg_scalar lnp = cpg_log(def->psi_min); /* < 0 */
+    cpg_scalar d_max;
+    if (def->kernel == CPG_KERNEL_VON_MISES)
+    {
+        cpg_scalar c = cpg_add(CPG_S(1.0), cpg_div(lnp, def->h));
+        d_max = (c <= CPG_S(-1.0)) ? CPG_PI : cpg_acos(c);
+    }
+    else
+    {
+        d_max = cpg_sqrt(cpg_div(cpg_neg(lnp), def->h));
+    }
+    int n_half = cpg_floor_int(cpg_add(cpg_div(d_max, dc), CPG_S(0.5)));
+    int max_half = (def->n_basis - 1) / 2;
+    if (n_half < 1)
+        n_half = 1;
+    if (n_half > max_half)
+        n_half = max_half;
+    return n_half;
+}
+
+cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
+                        size_t storage_len)
+{
+    CPG_CHECK(lwr != NULL && def != NULL && storage != NULL, CPG_ERR_ARG);
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    if (def->n_basis < 2 || def->n_basis > CPG_LWR_MAX_BASIS)
+        return CPG_ERR_ARG;
+    if (def->kernel != CPG_KERNEL_VON_MISES && def->kernel != CPG_KERNEL_GAUSSIAN)
+        return CPG_ERR_ARG;
+    if (!cpg_isfinite(def->h) || !cpg_isfinite(def->psi_min) || !cpg_isfinite(def->lambda) ||
+        !cpg_isfinite(def->p0))
+        return CPG_ERR_NUMERIC;
+    if (def->h <= CPG_S(0.0) || def->psi_min <= CPG_S(0.0) || def->psi_min >= CPG_S(1.0) ||
+        def->lambda <= CPG_S(0.0) || def->lambda > CPG_S(1.0) || def->p0 <= CPG_S(0.0))
+        return CPG_ERR_ARG;
+    if (storage_len < CPG_LWR_STORAGE_LEN(def->n_basis, def->learn))
+        return CPG_ERR_STORAGE;
+
+    const int n = def->n_basis;
+    lwr->def = *def;
+    lwr->n_basis = n;
+    lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(n));
+    lwr->n_half = lwr_window_half(def, lwr->dc);
+    lwr->w = storage;
+    lwr->cos_c = storage + 2 * n;
+    lwr->sin_c = storage + 3 * n;
+    lwr->P = def->learn ? storage + 4 * n : NULL;
+    for (int k = 0; k < n; ++k)
+    {
+        cpg_scalar c = cpg_mul(cpg_from_int(k), lwr->dc);
+        lwr->cos_c[k] = cpg_cos(c);
+        lwr->sin_c[k] = cpg_sin(c);
+    }
+    cpg_lwr_reset(lwr);
+    return CPG_OK;
+}
+
+void cpg_lwr_reset(cpg_lwr *lwr)
+{
+    if (lwr == NULL || lwr->w == NULL)
+        return;
+    memset(lwr->w, 0, sizeof(cpg_scalar) * 2u * (size_t)lwr->n_basis);
+    if (lwr->P != NULL)
+    {
+        for (int k = 0; k < lwr->n_basis; ++k)
+        {
+            lwr->P[3 * k] = lwr->def.p0;
+            lwr->P[3 * k + 1] = CPG_S(0.0);
+            lwr->P[3 * k + 2] = lwr->def.p0;
+        }
+    }
+    lwr->n_updates = 0;
+    lwr->n_skipped = 0;
+}
+
+/* Activation of kernel k at wrapped phase phi_w (cos/sin of phi given). */
+static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scalar cphi,
+                          cpg_scalar sphi)
+{
+    if (lwr->def.kernel == CPG_KERNEL_VON_MISES)
+    {
+        /* cos(phi - c) = cos phi cos c + sin phi sin c: no trig per kernel */
+        cpg_scalar cd = cpg_add(cpg_mul(cphi, lwr->cos_c[k]), cpg_mul(sphi, lwr->sin_c[k]));
+        return cpg_exp(cpg_mul(lwr->def.h, cpg_sub(cd, CPG_S(1.0))));
+    }
+    cpg_scalar d = cpg_sub(phi_w, cpg_mul(cpg_from_int(k), lwr->dc));
+    return cpg_exp(cpg_neg(cpg_mul(lwr->def.h, cpg_mul(d, d))));
+}
+
+/* First kernel of the evaluation window around phi_w, in [0, N). */
+static int lwr_window_start(const cpg_lwr *lwr, cpg_scalar phi_w)
+{
+    int k_near = cpg_floor_int(cpg_add(cpg_div(phi_w, lwr->dc), CPG_S(0.5)));
+    int k0 = k_near - lwr->n_half;
+    k0 %= lwr->n_basis;
+    if (k0 < 0)
+        k0 += lwr->n_basis;
+    return k0;
+}
+
+cpg_status cpg_lwr_activations(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar *psi, size_t n)
+{
+    CPG_CHECK(lwr != NULL && psi != NULL, CPG_ERR_ARG);
+    if (n < (size_t)lwr->n_basis)
+        return CPG_ERR_STORAGE;
+    if (!cpg_isfinite(phi))
+        return CPG_ERR_NUMERIC;
+    cpg_scalar phi_w = cpg_wrap_2pi(phi);
+    cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    for (int k = 0; k < lwr->n_basis; ++k)
+        psi[k] = lwr_psi(lwr, k, phi_w, cphi, sphi);
+    return CPG_OK;
+}
+
+cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f)
+{
+    CPG_CHECK(lwr != NULL && f != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(phi) || !cpg_isfinite(r))
+        return CPG_ERR_NUMERIC;
+    const cpg_scalar phi_w = cpg_wrap_2pi(phi);
+    const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    const int n_win = 2 * lwr->n_half + 1;
+    int k = lwr_window_start(lwr, phi_w);
+    cpg_scalar num = CPG_S(0.0), den = CPG_S(0.0);
+    for (int i = 0; i < n_win; ++i)
+    {
+        cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
+        cpg_scalar local = cpg_add(cpg_mul(lwr->w[2 * k], cphi), cpg_mul(lwr->w[2 * k + 1], sphi));
+        num = cpg_mac(psi, local, num);
+        den = cpg_add(den, psi);
+        if (++k == lwr->n_basis)
+            k = 0;
+    }
+    /* the nearest kernel is always in the window, so den >= psi(dc/2) > 0 for
+     * any usable width; guard anyway */
+    *f = (den > CPG_S(1e-4)) ? cpg_mul(r, cpg_div(num, den)) : CPG_S(0.0);
+    return CPG_OK;
+}
+
+/* Keep P symmetric positive definite and bounded by p0 (PAPER.md 1.5). */
+static void lwr_bound_p(cpg_scalar *p, cpg_scalar p0)
+{
+    cpg_scalar dmax = cpg_max(p[0], p[2]);
+    if (dmax > p0)
+    {
+        cpg_scalar s = cpg_div(p0, dmax);
+        p[0] = cpg_mul(p[0], s);
+        p[1] = cpg_mul(p[1], s);
+        p[2] = cpg_mul(p[2], s);
+    }
+    cpg_scalar floor_v = cpg_mul(p0, CPG_S(1e-9));
+    if (p[0] < floor_v)
+        p[0] = floor_v;
+    if (p[2] < floor_v)
+        p[2] = floor_v;
+    /* |p01| <= 0.999 sqrt(p00 p11), so det > 0 */
+    cpg_scalar lim = cpg_mul(CPG_S(0.999), cpg_sqrt(cpg_mul(p[0], p[2])));
+    p[1] = cpg_clamp(p[1], cpg_neg(lim), lim);
+}
+
+cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar target)
+{
+    CPG_CHECK(lwr != NULL, CPG_ERR_ARG);
+    if (lwr->P == NULL)
+        return CPG_ERR_STATE;
+    if (!cpg_isfinite(phi) || !cpg_isfinite(r) || !cpg_isfinite(target))
+        return CPG_ERR_NUMERIC;
+    const cpg_scalar phi_w = cpg_wrap_2pi(phi);
+    const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    const cpg_scalar x0 = cpg_mul(r, cphi), x1 = cpg_mul(r, sphi);
+    const cpg_scalar lambda = lwr->def.lambda;
+    const int n_win = 2 * lwr->n_half + 1;
+    int k = lwr_window_start(lwr, phi_w);
+    for (int i = 0; i < n_win; ++i, k = (k + 1 == lwr->n_basis) ? 0 : k + 1)
+    {
+        cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
+        if (psi < lwr->def.psi_min)
+        {
+            ++lwr->n_skipped;
+            continue;
+        }
+        cpg_scalar *p = lwr->P + 3 * k;
+        cpg_scalar *w = lwr->w + 2 * k;
+        cpg_scalar px0 = cpg_add(cpg_mul(p[0], x0), cpg_mul(p[1], x1));
+        cpg_scalar px1 = cpg_add(cpg_mul(p[1], x0), cpg_mul(p[2], x1));
+        cpg_scalar xpx = cpg_add(cpg_mul(x0, px0), cpg_mul(x1, px1));
+        cpg_scalar den = cpg_add(lambda, cpg_mul(psi, xpx)); /* >= lambda > 0 */
+        cpg_scalar e = cpg_sub(target, cpg_add(cpg_mul(w[0], x0), cpg_mul(w[1], x1)));
+        cpg_scalar g = cpg_div(psi, den); /* gain: psi P_new x = g P x */
+        cpg_scalar n0 = cpg_add(w[0], cpg_mul(cpg_mul(g, px0), e));
+        cpg_scalar n1 = cpg_add(w[1], cpg_mul(cpg_mul(g, px1), e));
+        cpg_scalar q[3];
+        q[0] = cpg_div(cpg_sub(p[0], cpg_mul(g, cpg_mul(px0, px0))), lambda);
+        q[1] = cpg_div(cpg_sub(p[1], cpg_mul(g, cpg_mul(px0, px1))), lambda);
+        q[2] = cpg_div(cpg_sub(p[2], cpg_mul(g, cpg_mul(px1, px1))), lambda);
+        if (!cpg_isfinite(n0) || !cpg_isfinite(n1) || !cpg_isfinite(q[0]) ||
+            !cpg_isfinite(q[1]) || !cpg_isfinite(q[2]))
+        {
+            ++lwr->n_skipped;
+            continue;
+        }
+        lwr_bound_p(q, lwr->def.p0);
+        w[0] = n0;
+        w[1] = n1;
+        p[0] = q[0];
+        p[1] = q[1];
+        p[2] = q[2];
+        ++lwr->n_updates;
+    }
+    return CPG_OK;
+}
+
+cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scalar *r,
+                             const cpg_scalar *target, size_t n)
+{
+    CPG_CHECK(lwr != NULL && phi != NULL && r != NULL && target != NULL, CPG_ERR_ARG);
+    if (n < 1)
+        return CPG_ERR_ARG;
+    if (lwr->P == NULL)
+        return CPG_ERR_STATE;
+    for (size_t i = 0; i < n; ++i)
+        if (!cpg_isfinite(phi[i]) || !cpg_isfinite(r[i]) || !cpg_isfinite(target[i]))
+            return CPG_ERR_NUMERIC;
+
+    /* Normal equations accumulate into P (A) and w (b); solved in place below.
+     * The inputs were validated, so nothing below can fail except a singular
+     * A, which the p0 prior rules out (A >= I/p0). */
+    const int nb = lwr->n_basis;
+    const cpg_scalar inv_p0 = cpg_div(CPG_S(1.0), lwr->def.p0);
+    for (int k = 0; k < nb; ++k)
+    {
+        lwr->P[3 * k] = inv_p0;
+        lwr->P[3 * k + 1] = CPG_S(0.0);
+        lwr->P[3 * k + 2] = inv_p0;
+        lwr->w[2 * k] = CPG_S(0.0);
+        lwr->w[2 * k + 1] = CPG_S(0.0);
+    }
+    const int n_win = 2 * lwr->n_half + 1;
+    for (size_t i = 0; i < n; ++i)
+    {
+        const cpg_scalar phi_w = cpg_wrap_2pi(phi[i]);
+        const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+        const cpg_scalar x0 = cpg_mul(r[i], cphi), x1 = cpg_mul(r[i], sphi);
+        int k = lwr_window_start(lwr, phi_w);
+        for (int j = 0; j < n_win; ++j, k = (k + 1 == nb) ? 0 : k + 1)
+        {
+            cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
+            if (psi < lwr->def.psi_min)
+                continue;
+            cpg_scalar *a = lwr->P + 3 * k;
+            cpg_scalar *b = lwr->w + 2 * k;
+            cpg_scalar px0 = cpg_mul(psi, x0), px1 = cpg_mul(psi, x1);
+            a[0] = cpg_mac(px0, x0, a[0]);
+            a[1] = cpg_mac(px0, x1, a[1]);
+            a[2] = cpg_mac(px1, x1, a[2]);
+            b[0] = cpg_mac(px0, target[i], b[0]);
+            b[1] = cpg_mac(px1, target[i], b[1]);
+        }
+    }
+    for (int k = 0; k < nb; ++k)
+    {
+        cpg_scalar *a = lwr->P + 3 * k;
+        cpg_scalar *b = lwr->w + 2 * k;
+        cpg_scalar det = cpg_sub(cpg_mul(a[0], a[2]), cpg_mul(a[1], a[1]));
+        /* P = A^-1, so RLS can continue from the batch solution */
+        cpg_scalar i00 = cpg_div(a[2], det), i01 = cpg_neg(cpg_div(a[1], det));
+        cpg_scalar i11 = cpg_div(a[0], det);
+        cpg_scalar w0 = cpg_add(cpg_mul(i00, b[0]), cpg_mul(i01, b[1]));
+        cpg_scalar w1 = cpg_add(cpg_mul(i01, b[0]), cpg_mul(i11, b[1]));
+        a[0] = i00;
+        a[1] = i01;
+        a[2] = i11;
+        b[0] = w0;
+        b[1] = w1;
+    }
+    lwr->n_updates = 0;
+    lwr->n_skipped = 0;
+    return CPG_OK;
+}
+
+cpg_status cpg_lwr_set_weights(cpg_lwr *lwr, const cpg_scalar *w, size_t n)
+{
+    CPG_CHECK(lwr != NULL && w != NULL, CPG_ERR_ARG);
+    const size_t len = 2u * (size_t)lwr->n_basis;
+    if (n < len)
+        return CPG_ERR_STORAGE;
+    for (size_t i = 0; i < len; ++i)
+        if (!cpg_isfinite(w[i]))
+            return CPG_ERR_NUMERIC;
+    memcpy(lwr->w, w, sizeof(cpg_scalar) * len);
+    return CPG_OK;
+}
+
+cpg_status cpg_lwr_get_weights(const cpg_lwr *lwr, cpg_scalar *w, size_t n)
+{
+    CPG_CHECK(lwr != NULL && w != NULL, CPG_ERR_ARG);
+    const size_t len = 2u * (size_t)lwr->n_basis;
+    if (n < len)
+        return CPG_ERR_STORAGE;
+    memcpy(w, lwr->w, sizeof(cpg_scalar) * len);
+    return CPG_OK;
+}

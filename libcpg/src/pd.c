@@ -1,0 +1,51 @@
+#include "cpg/pd.h"
+
+cpg_pd_def cpg_pd_default_def(void)
+{
+    cpg_pd_def d;
+    d.kp = CPG_S(8.0);
+    d.kd = CPG_S(0.05);
+    d.tau_max = CPG_S(3.0);
+    d.internal_cookie = CPG_COOKIE;
+    return d;
+}
+
+cpg_status cpg_pd_init(cpg_pd *pd, const cpg_pd_def *def)
+{
+    CPG_CHECK(pd != NULL && def != NULL, CPG_ERR_ARG);
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    if (!cpg_isfinite(def->kp) || !cpg_isfinite(def->kd) || !cpg_isfinite(def->tau_max))
+        return CPG_ERR_NUMERIC;
+    if (def->kp < CPG_S(0.0) || def->kd < CPG_S(0.0) || def->tau_max <= CPG_S(0.0))
+        return CPG_ERR_ARG;
+    pd->def = *def;
+    cpg_pd_reset(pd);
+    return CPG_OK;
+}
+
+void cpg_pd_reset(cpg_pd *pd)
+{
+    if (pd == NULL)
+        return;
+    pd->tau = CPG_S(0.0);
+    pd->tau_peak = CPG_S(0.0);
+    pd->n_saturated = 0;
+}
+
+cpg_status cpg_pd_step(cpg_pd *pd, cpg_scalar q_des, cpg_scalar qd_des, cpg_scalar q, cpg_scalar qd,
+                       cpg_scalar *tau)
+{
+    CPG_CHECK(pd != NULL && tau != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(q_des) || !cpg_isfinite(qd_des) || !cpg_isfinite(q) || !cpg_isfinite(qd))
+        return CPG_ERR_NUMERIC;
+    cpg_scalar u = cpg_add(cpg_mul(pd->def.kp, cpg_sub(q_des, q)),
+                           cpg_mul(pd->def.kd, cpg_sub(qd_des, qd)));
+    cpg_scalar mag = cpg_abs(u);
+    if (mag > pd->tau_peak)
+        pd->tau_peak = mag;
+    if (mag > pd->def.tau_max)
+        ++pd->n_saturated;
+    pd->tau = cpg_clamp(u, cpg_neg(pd->def.tau_max), pd->def.tau_max);
+    *tau = pd->tau;
+    return CPG_OK;
+}
