@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Runs every test of the project: setup, C build with warnings as errors, ctest
+# (normal and sanitizer builds), the no-alloc check, the Python tests, and the
+# firmware cross builds under QEMU. Each area's own script runs if present.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+
+echo "== C build (float, warnings as errors) and ctest"
+cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null
+cmake --build build/ci
+ctest --test-dir build/ci --output-on-failure
+
+echo "== C build with AddressSanitizer + UndefinedBehaviorSanitizer, ctest"
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCPG_SANITIZE=ON \
+  -DCPG_WARNINGS_AS_ERRORS=ON -DCPG_BUILD_BENCH=OFF >/dev/null
+cmake --build build/asan
+ctest --test-dir build/asan --output-on-failure
+
+for area in python firmware; do
+  if [ -f "scripts/test_$area.sh" ]; then
+    echo "== $area tests"
+    bash "scripts/test_$area.sh"
+  fi
+done
+echo "test_all: all tests passed"
