@@ -4,6 +4,48 @@
 
 #include <string.h>
 
+/* Fixed point: P_k is kept in its own Q format, LWR_P_FRAC fractional bits
+ * (range +-128, resolution 6e-8), because after a few gait cycles its entries
+ * are ~1e-3, which Q16.16 would resolve to 1 %, and because P x x^T P
+ * overflows any 32-bit format when P ~ p0 = 1e4. The fixed build therefore
+ * caps p0 at LWR_P0_MAX (default 100; the float default 1e4 is
+ * unrepresentable). The helpers below reduce to the plain float operations in
+ * the float build, so its arithmetic is unchanged. */
+#if defined(CPG_FIXED_POINT)
+#define LWR_P_FRAC 24
+#define LWR_P0_MAX CPG_S(127.0)
+/* Q16.16 -> P format, saturated. */
+static cpg_scalar lwr_p_of(cpg_scalar s)
+{
+    return cpg_mul_shift(s, CPG_S(256.0), CPG_FRAC_BITS);
+}
+/* P-format value times a Q16.16 value, result in Q16.16. */
+static cpg_scalar lwr_mul_p(cpg_scalar p, cpg_scalar a)
+{
+    return cpg_mul_shift(p, a, LWR_P_FRAC);
+}
+/* g a b with a, b and the result in P format: (g a) b never overflows
+ * (g a b <= P_00 for the RLS terms). */
+static cpg_scalar lwr_gab(cpg_scalar g, cpg_scalar a, cpg_scalar b)
+{
+    return cpg_mul_shift(cpg_mul(g, a), b, LWR_P_FRAC);
+}
+#else
+#define LWR_P0_MAX CPG_SCALAR_MAX
+static cpg_scalar lwr_p_of(cpg_scalar s)
+{
+    return s;
+}
+static cpg_scalar lwr_mul_p(cpg_scalar p, cpg_scalar a)
+{
+    return cpg_mul(p, a);
+}
+static cpg_scalar lwr_gab(cpg_scalar g, cpg_scalar a, cpg_scalar b)
+{
+    return cpg_mul(g, cpg_mul(a, b));
+}
+#endif
+
 size_t cpg_lwr_storage_len(int n_basis, bool learn)
 {
     if (n_basis < 2 || n_basis > CPG_LWR_MAX_BASIS)
@@ -20,7 +62,11 @@ cpg_lwr_def cpg_lwr_default_def(void)
     d.psi_min = CPG_S(0.001);
     d.learn = true;
     d.lambda = CPG_S(1.0);
+#if defined(CPG_FIXED_POINT)
+    d.p0 = CPG_S(100.0); /* P format range, see LWR_P_FRAC */
+#else
     d.p0 = CPG_S(10000.0);
+#endif
     d.internal_cookie = CPG_COOKIE;
     return d;
 }
@@ -62,7 +108,8 @@ cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storag
         !cpg_isfinite(def->p0))
         return CPG_ERR_NUMERIC;
     if (def->h <= CPG_S(0.0) || def->psi_min <= CPG_S(0.0) || def->psi_min >= CPG_S(1.0) ||
-        def->lambda <= CPG_S(0.0) || def->lambda > CPG_S(1.0) || def->p0 <= CPG_S(0.0))
+        def->lambda <= CPG_S(0.0) || def->lambda > CPG_S(1.0) || def->p0 <= CPG_S(0.0) ||
+        def->p0 > LWR_P0_MAX)
         return CPG_ERR_ARG;
     if (storage_len < CPG_LWR_STORAGE_LEN(def->n_basis, def->learn))
         return CPG_ERR_STORAGE;
@@ -95,13 +142,14 @@ void cpg_lwr_reset(cpg_lwr *lwr)
     {
         for (int k = 0; k < lwr->n_basis; ++k)
         {
-            lwr->P[3 * k] = lwr->def.p0;
+            lwr->P[3 * k] = lwr_p_of(lwr->def.p0);
             lwr->P[3 * k + 1] = CPG_S(0.0);
-            lwr->P[3 * k + 2] = lwr->def.p0;
+            lwr->P[3 * k + 2] = lwr_p_of(lwr->def.p0);
         }
     }
     lwr->n_updates = 0;
     lwr->n_skipped = 0;
+    lwr->n_saturated = 0;
 }
 
 /* Activation of kernel k at wrapped phase phi_w (cos/sin of phi given). */
@@ -179,14 +227,29 @@ static void lwr_bound_p(cpg_scalar *p, cpg_scalar p0)
         p[1] = cpg_mul(p[1], s);
         p[2] = cpg_mul(p[2], s);
     }
+#if defined(CPG_FIXED_POINT)
+    const cpg_scalar floor_v = 1; /* one LSB of the P format, >= 1e-9 p0 */
+#else
     cpg_scalar floor_v = cpg_mul(p0, CPG_S(1e-9));
+#endif
     if (p[0] < floor_v)
         p[0] = floor_v;
     if (p[2] < floor_v)
         p[2] = floor_v;
     /* |p01| <= 0.999 sqrt(p00 p11), so det > 0 */
+#if defined(CPG_FIXED_POINT)
+    /* compared on exact squares (0.998 ~ 0.999^2) so the two square roots run
+     * only when the clamp is active; sqrt(p00) sqrt(p11) stays in P format */
+    const int64_t pp = cpg_mul_wide(p[0], p[2]);
+    if (cpg_mul_wide(p[1], p[1]) > pp - pp / 500)
+    {
+        cpg_scalar lim = cpg_mul(CPG_S(0.999), cpg_mul(cpg_sqrt(p[0]), cpg_sqrt(p[2])));
+        p[1] = cpg_clamp(p[1], cpg_neg(lim), lim);
+    }
+#else
     cpg_scalar lim = cpg_mul(CPG_S(0.999), cpg_sqrt(cpg_mul(p[0], p[2])));
     p[1] = cpg_clamp(p[1], cpg_neg(lim), lim);
+#endif
 }
 
 cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar target)
@@ -214,23 +277,27 @@ cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar
         cpg_scalar *w = lwr->w + 2 * k;
         cpg_scalar px0 = cpg_add(cpg_mul(p[0], x0), cpg_mul(p[1], x1));
         cpg_scalar px1 = cpg_add(cpg_mul(p[1], x0), cpg_mul(p[2], x1));
-        cpg_scalar xpx = cpg_add(cpg_mul(x0, px0), cpg_mul(x1, px1));
+        cpg_scalar xpx = cpg_add(lwr_mul_p(px0, x0), lwr_mul_p(px1, x1));
         cpg_scalar den = cpg_add(lambda, cpg_mul(psi, xpx)); /* >= lambda > 0 */
         cpg_scalar e = cpg_sub(target, cpg_add(cpg_mul(w[0], x0), cpg_mul(w[1], x1)));
         cpg_scalar g = cpg_div(psi, den); /* gain: psi P_new x = g P x */
-        cpg_scalar n0 = cpg_add(w[0], cpg_mul(cpg_mul(g, px0), e));
-        cpg_scalar n1 = cpg_add(w[1], cpg_mul(cpg_mul(g, px1), e));
+        cpg_scalar n0 = cpg_add(w[0], lwr_mul_p(cpg_mul(g, px0), e));
+        cpg_scalar n1 = cpg_add(w[1], lwr_mul_p(cpg_mul(g, px1), e));
         cpg_scalar q[3];
-        q[0] = cpg_div(cpg_sub(p[0], cpg_mul(g, cpg_mul(px0, px0))), lambda);
-        q[1] = cpg_div(cpg_sub(p[1], cpg_mul(g, cpg_mul(px0, px1))), lambda);
-        q[2] = cpg_div(cpg_sub(p[2], cpg_mul(g, cpg_mul(px1, px1))), lambda);
+        q[0] = cpg_div(cpg_sub(p[0], lwr_gab(g, px0, px0)), lambda);
+        q[1] = cpg_div(cpg_sub(p[1], lwr_gab(g, px0, px1)), lambda);
+        q[2] = cpg_div(cpg_sub(p[2], lwr_gab(g, px1, px1)), lambda);
         if (!cpg_isfinite(n0) || !cpg_isfinite(n1) || !cpg_isfinite(q[0]) ||
-            !cpg_isfinite(q[1]) || !cpg_isfinite(q[2]))
+            !cpg_isfinite(q[1]) || !cpg_isfinite(q[2]) || cpg_is_saturated(n0) ||
+            cpg_is_saturated(n1) || cpg_is_saturated(q[0]) || cpg_is_saturated(q[2]))
         {
+            if (cpg_is_saturated(n0) || cpg_is_saturated(n1) || cpg_is_saturated(q[0]) ||
+                cpg_is_saturated(q[2]))
+                ++lwr->n_saturated;
             ++lwr->n_skipped;
             continue;
         }
-        lwr_bound_p(q, lwr->def.p0);
+        lwr_bound_p(q, lwr_p_of(lwr->def.p0));
         w[0] = n0;
         w[1] = n1;
         p[0] = q[0];
@@ -288,16 +355,32 @@ cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scal
             b[1] = cpg_mac(px1, target[i], b[1]);
         }
     }
+    uint32_t sat = 0;
     for (int k = 0; k < nb; ++k)
     {
         cpg_scalar *a = lwr->P + 3 * k;
         cpg_scalar *b = lwr->w + 2 * k;
-        cpg_scalar det = cpg_sub(cpg_mul(a[0], a[2]), cpg_mul(a[1], a[1]));
         /* P = A^-1, so RLS can continue from the batch solution */
+#if defined(CPG_FIXED_POINT)
+        /* A (Q16.16) is inverted through its Schur complements, which are >=
+         * 1/p0, instead of det = a00 a11 - a01^2, which under- or overflows
+         * Q16.16; the inverse is written in the P format. */
+        const cpg_scalar s0 = cpg_sub(a[0], cpg_mul(cpg_div(a[1], a[2]), a[1]));
+        const cpg_scalar r1 = cpg_div(a[1], a[0]);
+        const cpg_scalar s2 = cpg_sub(a[2], cpg_mul(r1, a[1]));
+        cpg_scalar i00 = cpg_div_shift(CPG_S(1.0), s0, LWR_P_FRAC);
+        cpg_scalar i11 = cpg_div_shift(CPG_S(1.0), s2, LWR_P_FRAC);
+        cpg_scalar i01 = cpg_neg(cpg_mul(r1, i11));
+        if (cpg_is_saturated(a[0]) || cpg_is_saturated(a[2]) || cpg_is_saturated(i00) ||
+            cpg_is_saturated(i11))
+            ++sat; /* a sum or the inverse left the range (very long data) */
+#else
+        cpg_scalar det = cpg_sub(cpg_mul(a[0], a[2]), cpg_mul(a[1], a[1]));
         cpg_scalar i00 = cpg_div(a[2], det), i01 = cpg_neg(cpg_div(a[1], det));
         cpg_scalar i11 = cpg_div(a[0], det);
-        cpg_scalar w0 = cpg_add(cpg_mul(i00, b[0]), cpg_mul(i01, b[1]));
-        cpg_scalar w1 = cpg_add(cpg_mul(i01, b[0]), cpg_mul(i11, b[1]));
+#endif
+        cpg_scalar w0 = cpg_add(lwr_mul_p(i00, b[0]), lwr_mul_p(i01, b[1]));
+        cpg_scalar w1 = cpg_add(lwr_mul_p(i01, b[0]), lwr_mul_p(i11, b[1]));
         a[0] = i00;
         a[1] = i01;
         a[2] = i11;
@@ -306,6 +389,7 @@ cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scal
     }
     lwr->n_updates = 0;
     lwr->n_skipped = 0;
+    lwr->n_saturated += sat;
     return CPG_OK;
 }
 

@@ -23,11 +23,14 @@
 /// | h         | 2.5 N   | - (von Mises), 1/rad^2 (Gaussian) |
 /// | psi_min   | 1e-3    | -    |
 /// | lambda    | 1       | -    |
-/// | p0        | 1e4     | -    |
+/// | p0        | 1e4 (fixed point: 100) | - |
 ///
-/// Fixed-point behavior: see src/scalar.c for the exp/cos error; P_k is
-/// clamped to p0 and kept positive definite; the batch sums may saturate on
-/// very long data sets (counted by the saturation counter).
+/// Fixed-point behavior: see src/scalar.c for the exp/cos error. P_k is kept
+/// in Q7.24 inside lwr.c (range +-128, resolution 6e-8), so p0 defaults to 100
+/// and must be <= 127 (CPG_ERR_ARG otherwise); P_k is clamped to p0 and kept
+/// positive definite; an RLS update whose result would saturate is skipped and
+/// the batch sums may saturate on very long data sets (both counted in
+/// n_saturated).
 #ifndef CPG_LWR_H
 #define CPG_LWR_H
 
@@ -71,12 +74,14 @@ typedef struct cpg_lwr
     cpg_scalar *P;        ///< P_k = [[P[3k], P[3k+1]], [P[3k+1], P[3k+2]]] (3 N), or NULL [-].
     uint32_t n_updates;   ///< Kernel updates performed by RLS [-].
     uint32_t n_skipped;   ///< Kernel updates skipped (psi < psi_min, or bad numerics) [-].
+    uint32_t n_saturated; ///< Fixed point: updates skipped and batch kernels clamped at the range (always 0 in float) [-].
     cpg_lwr_def def;      ///< Copy of the def.
 } cpg_lwr;
 
 /// Storage length in cpg_scalar elements (0 if n_basis is out of range).
 CPG_API size_t cpg_lwr_storage_len(int n_basis, bool learn);
-/// Defaults: N = 25, von Mises, h = 62.5, psi_min = 1e-3, learn, lambda = 1, p0 = 1e4.
+/// Defaults: N = 25, von Mises, h = 62.5, psi_min = 1e-3, learn, lambda = 1, p0 = 1e4
+/// (100 in fixed point).
 CPG_API cpg_lwr_def cpg_lwr_default_def(void);
 /// Initialise; weights zero, P_k = p0 I.
 /// @return CPG_OK, CPG_ERR_ARG (NULL, cookie, n_basis, h, psi_min, lambda, p0),

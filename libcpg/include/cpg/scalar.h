@@ -33,13 +33,16 @@ typedef float cpg_scalar;
 
 #define CPG_FRAC_BITS 16
 #define CPG_ONE_RAW 65536
+/// Largest value, 32768 - 1.5e-5; every saturating op clamps here [-].
 #define CPG_SCALAR_MAX INT32_MAX
+/// Smallest value, symmetric to CPG_SCALAR_MAX (so negation never overflows) [-].
 #define CPG_SCALAR_MIN (-INT32_MAX)
 /// Literal: CPG_S(0.5) is the nearest Q16.16 value (a compile-time constant).
 #define CPG_S(x) ((cpg_scalar)((x) * 65536.0 + ((x) >= 0 ? 0.5 : -0.5)))
 
-/// Count of saturations since start (diagnostic; incremented by the fixed ops).
-/// Kept per call site by the caller through cpg_sat_count(); see scalar.c.
+/* Saturation is never silent wrapping: results beyond the range clamp to
+ * CPG_SCALAR_MAX / CPG_SCALAR_MIN, and cpg_is_saturated() tells the modules,
+ * which count such results in their instance structs (no global counter). */
 static inline cpg_scalar cpg_sat64(int64_t v)
 {
     if (v > (int64_t)CPG_SCALAR_MAX)
@@ -47,6 +50,11 @@ static inline cpg_scalar cpg_sat64(int64_t v)
     if (v < (int64_t)CPG_SCALAR_MIN)
         return CPG_SCALAR_MIN;
     return (cpg_scalar)v;
+}
+/// True if a sits on a saturation rail (the result of a clamped operation).
+static inline bool cpg_is_saturated(cpg_scalar a)
+{
+    return a == CPG_SCALAR_MAX || a == CPG_SCALAR_MIN;
 }
 static inline cpg_scalar cpg_add(cpg_scalar a, cpg_scalar b)
 {
@@ -60,44 +68,67 @@ static inline cpg_scalar cpg_neg(cpg_scalar a)
 {
     return cpg_sat64(-(int64_t)a);
 }
+/// Fixed only: a * b / 2^shift, rounded to nearest (ties up), saturated. Lets a
+/// module keep a quantity in another Q format (shift = 16 is cpg_mul). shift in [1, 31].
+static inline cpg_scalar cpg_mul_shift(cpg_scalar a, cpg_scalar b, int shift)
+{
+    /* >> of a negative int64_t is arithmetic on every supported compiler (gcc, clang) */
+    const int64_t p = (int64_t)a * (int64_t)b;
+    return cpg_sat64((p + ((int64_t)1 << (shift - 1))) >> shift);
+}
 static inline cpg_scalar cpg_mul(cpg_scalar a, cpg_scalar b)
 {
-    int64_t p = (int64_t)a * (int64_t)b;
-    p += (p >= 0) ? (1 << 15) : -(1 << 15) + 1; /* round half away from zero */
-    return cpg_sat64(p / 65536);
+    return cpg_mul_shift(a, b, CPG_FRAC_BITS);
 }
-static inline cpg_scalar cpg_div(cpg_scalar a, cpg_scalar b)
+/// Fixed only: the exact 64-bit product of the raw values (for comparisons
+/// that must not round or saturate) [raw^2].
+static inline int64_t cpg_mul_wide(cpg_scalar a, cpg_scalar b)
+{
+    return (int64_t)a * (int64_t)b;
+}
+/// Fixed only: a * 2^shift / b rounded to nearest (ties away from zero),
+/// saturated; shift = 16 is cpg_div. b = 0 gives the rail of a's sign (0 for
+/// 0/0). shift in [0, 31].
+static inline cpg_scalar cpg_div_shift(cpg_scalar a, cpg_scalar b, int shift)
 {
     if (b == 0)
-        return (a >= 0) ? CPG_SCALAR_MAX : CPG_SCALAR_MIN;
-    int64_t n = (int64_t)a * 65536;
-    int64_t half = (b > 0 ? b : -(int64_t)b) / 2;
-    n += ((n >= 0) == (b > 0)) ? half * (b > 0 ? 1 : -1) : -half * (b > 0 ? 1 : -1);
-    return cpg_sat64(n / b);
+        return (a > 0) ? CPG_SCALAR_MAX : ((a < 0) ? CPG_SCALAR_MIN : 0);
+    int64_t n = (int64_t)a * ((int64_t)1 << shift);
+    int64_t d = b;
+    if (d < 0)
+    {
+        n = -n;
+        d = -d;
+    }
+    n += (n >= 0) ? d / 2 : -(d / 2);
+    return cpg_sat64(n / d);
 }
+/// a / b rounded to nearest (ties away from zero), saturated; see cpg_div_shift.
+static inline cpg_scalar cpg_div(cpg_scalar a, cpg_scalar b)
+{
+    return cpg_div_shift(a, b, CPG_FRAC_BITS);
+}
+/// Nearest Q16.16 value of x, saturated; NaN gives 0. Integer-only (reads the
+/// IEEE-754 bits), so the fixed build needs no soft-float routines.
+CPG_API cpg_scalar cpg_fixed_from_float(float x);
+/// Exact-to-rounding float of a Q16.16 value, integer-only (see above).
+CPG_API float cpg_fixed_to_float(cpg_scalar a);
 static inline cpg_scalar cpg_from_float(float x)
 {
-    float s = x * 65536.0f;
-    if (!(s == s))
-        return 0;
-    if (s >= 2147483520.0f)
-        return CPG_SCALAR_MAX;
-    if (s <= -2147483520.0f)
-        return CPG_SCALAR_MIN;
-    return (cpg_scalar)(s + (s >= 0.0f ? 0.5f : -0.5f));
+    return cpg_fixed_from_float(x);
 }
 static inline float cpg_to_float(cpg_scalar a)
 {
-    return (float)a * (1.0f / 65536.0f);
+    return cpg_fixed_to_float(a);
 }
 static inline cpg_scalar cpg_from_int(int i)
 {
-    return cpg_sat64((int64_t)i * 65536);
+    return cpg_sat64((int64_t)i * CPG_ONE_RAW);
 }
 /// Integer part, rounded toward minus infinity [-].
 static inline int cpg_floor_int(cpg_scalar a)
 {
-    return (int)(a >> 16);
+    return (int)(a >> CPG_FRAC_BITS);
 }
 static inline bool cpg_isfinite(cpg_scalar a)
 {
@@ -108,12 +139,37 @@ static inline cpg_scalar cpg_abs(cpg_scalar a)
 {
     return a < 0 ? cpg_neg(a) : a;
 }
+/* Transcendentals (src/scalar.c; maximum errors measured over dense sweeps
+ * there and checked by tests/c/test_scalar.c): */
+/// sin(x), any x; |error| <= 2 LSB (3.1e-5) [-].
 CPG_API cpg_scalar cpg_sin(cpg_scalar x);
+/// cos(x), any x; |error| <= 2 LSB (3.1e-5) [-].
 CPG_API cpg_scalar cpg_cos(cpg_scalar x);
+/// exp(x); saturates for x > 10.397; relative error <= 2e-5 plus 1 LSB [-].
 CPG_API cpg_scalar cpg_exp(cpg_scalar x);
+/// sqrt(x), correctly rounded (1/2 LSB); 0 for x <= 0 [-].
 CPG_API cpg_scalar cpg_sqrt(cpg_scalar x);
+/// acos(x) in [0, pi], x clamped to [-1, 1]; |error| <= 1e-4 rad [rad].
 CPG_API cpg_scalar cpg_acos(cpg_scalar x);
+/// log(x); x <= 0 gives CPG_SCALAR_MIN; |error| <= 2 LSB [-].
 CPG_API cpg_scalar cpg_log(cpg_scalar x);
+/// Wrap an angle into [0, 2pi) [rad]. Bounded, no division: the turn count
+/// comes from a multiply by 1/(2pi) and is corrected by one step either way.
+static inline cpg_scalar cpg_wrap_2pi(cpg_scalar x)
+{
+    const cpg_scalar two_pi = CPG_S(6.28318530717959);
+    if (x >= 0 && x < two_pi)
+        return x; /* the common case: a phase that moved by one step */
+    /* 2^48 / two_pi (raw): n = floor(x / 2pi), exact or one too small */
+    const int64_t inv_two_pi_q48 = 683564997;
+    const int64_t n = ((int64_t)x * inv_two_pi_q48) >> 48;
+    int64_t y = (int64_t)x - n * (int64_t)two_pi;
+    if (y < 0)
+        y += two_pi;
+    if (y >= two_pi)
+        y -= two_pi;
+    return (cpg_scalar)y;
+}
 
 #else /* float */
 
@@ -192,6 +248,12 @@ static inline cpg_scalar cpg_log(cpg_scalar x)
 {
     return logf(x);
 }
+/// Float never saturates (it overflows to inf, which the modules reject).
+static inline bool cpg_is_saturated(cpg_scalar a)
+{
+    (void)a;
+    return false;
+}
 #endif
 
 #define CPG_PI CPG_S(3.14159265358979)
@@ -214,6 +276,7 @@ static inline cpg_scalar cpg_mac(cpg_scalar a, cpg_scalar b, cpg_scalar c)
 {
     return cpg_add(cpg_mul(a, b), c);
 }
+#if !defined(CPG_FIXED_POINT)
 /// Wrap an angle into [0, 2pi) [rad]. Bounded: one division, no loop.
 static inline cpg_scalar cpg_wrap_2pi(cpg_scalar x)
 {
@@ -225,6 +288,7 @@ static inline cpg_scalar cpg_wrap_2pi(cpg_scalar x)
         y = cpg_sub(y, CPG_TWO_PI);
     return y;
 }
+#endif
 #endif /* CPG_CFFI_CDEF */
 
 /// Convert a float to cpg_scalar (exported for bindings) [-].
