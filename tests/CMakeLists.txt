@@ -1,3 +1,76 @@
-add_executable(test_smoke c/test_smoke.c)
-target_link_libraries(test_smoke PRIVATE cpg::cpg)
-add_test(NAME smoke COMMAND test_smoke)
+# libcpg C tests: one executable per module, each built against the float
+# library and (CPG_TEST_Q16=ON) against a Q16.16 copy, registered as
+# <module>.float and <module>.q16; plus the no_alloc check of the real libcpg.a.
+option(CPG_TEST_Q16 "Also build and run every C test against a Q16.16 copy of libcpg" OFF)
+
+set(CPG_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+set(_cpg_test_lib_sources "")
+foreach(_s IN LISTS CPG_SOURCES)
+  list(APPEND _cpg_test_lib_sources ${CPG_SOURCE_DIR}/${_s})
+endforeach()
+
+# A test-tree copy of libcpg. It is built with asserts on and a user assert
+# handler (tests/c/cpg_test.h counts the calls and returns), so that the
+# programmer-error checks (NULL, bad cookie) can be exercised in every build
+# type instead of trapping. Everything else is the shipped code and flags.
+function(cpg_test_library name)
+  add_library(${name} STATIC ${_cpg_test_lib_sources})
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+    C_EXTENSIONS OFF)
+  target_include_directories(${name} PUBLIC ${CPG_SOURCE_DIR}/include)
+  target_compile_options(${name} PRIVATE ${CPG_WARNING_FLAGS} -ffp-contract=off)
+  target_compile_definitions(${name} PUBLIC CPG_USER_ASSERT CPG_ENABLE_ASSERT ${ARGN})
+endfunction()
+
+cpg_test_library(cpg_test_float)
+set(_cpg_test_variants float)
+if(CPG_TEST_Q16)
+  cpg_test_library(cpg_test_q16 CPG_FIXED_POINT)
+  list(APPEND _cpg_test_variants q16)
+endif()
+
+find_library(CPG_TEST_LIBM m)
+
+# cpg_add_test_variant(<module> <sources>...): one executable per scalar
+# variant, test names <module>.float and <module>.q16. The golden-vector
+# directory is passed both as a compile definition and as argv[1].
+function(cpg_add_test_variant name)
+  foreach(_v IN LISTS _cpg_test_variants)
+    set(_exe test_${name}_${_v})
+    add_executable(${_exe} ${ARGN})
+    set_target_properties(${_exe} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+      C_EXTENSIONS OFF)
+    target_include_directories(${_exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/c)
+    target_compile_definitions(${_exe} PRIVATE CPG_TEST_DATA_DIR="${CPG_TEST_DATA_DIR}")
+    set(_w -Wall -Wextra -pedantic -Wshadow -Wmissing-prototypes -ffp-contract=off)
+    if(CPG_WARNINGS_AS_ERRORS)
+      list(APPEND _w -Werror)
+    endif()
+    target_compile_options(${_exe} PRIVATE ${_w})
+    target_link_libraries(${_exe} PRIVATE cpg_test_${_v})
+    if(CPG_TEST_LIBM)
+      target_link_libraries(${_exe} PRIVATE ${CPG_TEST_LIBM})
+    endif()
+    add_test(NAME ${name}.${_v} COMMAND ${_exe} ${CPG_TEST_DATA_DIR})
+  endforeach()
+endfunction()
+
+cpg_add_test_variant(osc c/test_osc.c)
+cpg_add_test_variant(lwr c/test_lwr.c)
+cpg_add_test_variant(dmp c/test_dmp.c)
+cpg_add_test_variant(gait c/test_gait.c)
+cpg_add_test_variant(pd c/test_pd.c)
+cpg_add_test_variant(controller c/test_controller.c)
+
+# no_alloc: the shipped libcpg.a must not import allocation, stdio or exit.
+# no_alloc.selftest runs the same script on a probe library that does, and
+# must fail, so a broken nm invocation cannot make the check pass vacuously.
+if(CMAKE_NM)
+  add_test(NAME no_alloc COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:cpg>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/no_alloc.cmake)
+  add_library(cpg_no_alloc_probe STATIC no_alloc_probe.c)
+  add_test(NAME no_alloc.selftest COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+    -DLIB=$<TARGET_FILE:cpg_no_alloc_probe> -P ${CMAKE_CURRENT_SOURCE_DIR}/no_alloc.cmake)
+  set_tests_properties(no_alloc.selftest PROPERTIES WILL_FAIL TRUE)
+endif()

@@ -1,0 +1,529 @@
+/* Tests of the kernels and the locally weighted regression (lwr.h): golden
+ * vectors from tests/reference/golden.py (float64), RLS against the batch
+ * solution, the P_k bounds, the activation gate, and the error contract. */
+#include "cpg_test.h"
+
+#define NB 25
+#define MAXN 4096
+
+/* Tolerances.
+ * TOL_PSI (absolute, near psi = 1) and TOL_PSI_REL (relative): in float
+ *   psi = expf(h (cd - 1)) with cd = cos phi cos c + sin phi sin c, which
+ *   carries up to ~4 ulp(1) = 2.4e-7 (four rounded factors, two rounded
+ *   operations); times h = 62.5 that is 1.5e-5 relative in psi, plus expf's
+ *   ulp: 2e-5 relative; Q16.16: table exp/cos error plus the
+ *   argument's 62.5 * 1.5e-5 = 1e-3 rounding, about 2e-3 absolute.
+ * TOL_F: eq (6) against the reference's sum over all N kernels; the library
+ *   sums a window of kernels with psi >= psi_min = 1e-3, and the kernels left
+ *   out weigh < 1e-5 of the total and |w| < 0.45, so 1e-5 rad plus
+ *   rounding; Q16.16 adds the activation error: 3e-3 rad.
+ * TOL_W_BATCH: the normal equations of each kernel are 2x2 with condition
+ *   number < 100 here; float accumulates 700 samples (relative 700 * 6e-8) and
+ *   inverts: 2e-4 rad on weights of size ~0.5. Q16.16 sums saturate-free but
+ *   each product rounds to 1.5e-5: 0.02 rad. */
+#if defined(CPG_FIXED_POINT)
+#define TOL_PSI 2e-3
+#define TOL_PSI_REL 0.0
+#define TOL_PSI_ABS 2e-3
+#define TOL_F 3e-3
+#define TOL_W_BATCH 2e-2
+#else
+#define TOL_PSI 1e-5
+#define TOL_PSI_REL 2e-5
+#define TOL_PSI_ABS 1e-9 /* psi ~ 1e-30 rounds to 0 in the reference's file */
+#define TOL_F 2e-5
+#define TOL_W_BATCH 2e-4
+#endif
+
+static double buf[MAXN * 4];
+static cpg_scalar storage[CPG_LWR_STORAGE_LEN(CPG_LWR_MAX_BASIS, 1) + 8];
+
+static int init_lwr(cpg_lwr *lwr, cpg_lwr_def *d)
+{
+    CPG_ENSURE_OK(cpg_lwr_init(lwr, d, storage, sizeof storage / sizeof storage[0]));
+    return 0;
+}
+
+static int load_weights(const char *name, cpg_scalar *w)
+{
+    long n = cpg_test_read(name, buf, MAXN);
+    CPG_ENSURE(n == 2 * NB);
+    for (int i = 0; i < 2 * NB; ++i)
+        w[i] = S(buf[i]);
+    return 0;
+}
+
+static int test_lwr_defaults(void)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    CPG_ENSURE(d.n_basis == 25 && d.kernel == CPG_KERNEL_VON_MISES && d.learn);
+    CPG_ENSURE_NEAR(D(d.h), 2.5 * 25, 0.0); /* PAPER.md 1.10 */
+    CPG_ENSURE_NEAR(D(d.psi_min), 1e-3, 2e-5);
+    CPG_ENSURE_NEAR(D(d.lambda), 1.0, 0.0);
+    CPG_ENSURE_NEAR(D(d.p0), 1e4, 0.0);
+    CPG_ENSURE(cpg_lwr_storage_len(25, true) == 7u * 25u);
+    CPG_ENSURE(cpg_lwr_storage_len(25, false) == 4u * 25u);
+    CPG_ENSURE(cpg_lwr_storage_len(25, true) == CPG_LWR_STORAGE_LEN(25, 1));
+    CPG_ENSURE(cpg_lwr_storage_len(1, true) == 0 && cpg_lwr_storage_len(257, true) == 0);
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    for (int k = 0; k < NB; ++k)
+    {
+        CPG_ENSURE(lwr.w[2 * k] == S(0.0) && lwr.w[2 * k + 1] == S(0.0));
+        CPG_ENSURE(lwr.P[3 * k] == d.p0 && lwr.P[3 * k + 1] == S(0.0) && lwr.P[3 * k + 2] == d.p0);
+    }
+    return 0;
+}
+
+static int check_kernels(const char *file, cpg_kernel kernel, double h)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    d.kernel = kernel;
+    d.h = S(h);
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    long n = cpg_test_read(file, buf, MAXN * 4);
+    CPG_ENSURE(n > 0 && n % (NB + 1) == 0);
+    cpg_scalar psi[NB];
+    for (long row = 0; row < n / (NB + 1); ++row)
+    {
+        const double *r = buf + row * (NB + 1);
+        CPG_ENSURE_OK(cpg_lwr_activations(&lwr, S(r[0]), psi, NB));
+        for (int k = 0; k < NB; ++k)
+            CPG_ENSURE_NEAR(D(psi[k]), r[1 + k], TOL_PSI_REL * r[1 + k] + TOL_PSI_ABS);
+    }
+    return 0;
+}
+
+/* Kernel activations against golden.py, for both kernel shapes. */
+static int test_lwr_kernels_golden(void)
+{
+    if (check_kernels("kernels_vm.csv", CPG_KERNEL_VON_MISES, 62.5))
+        return 1;
+    return check_kernels("kernels_gauss.csv", CPG_KERNEL_GAUSSIAN, 43.9);
+}
+
+/* The von Mises kernel is periodic and peaks at 1 on its centre; the paper's
+ * eq (7) kernel is not periodic (PAPER.md 3 #6). */
+static int test_lwr_kernel_shape(void)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    cpg_scalar a[NB], b[NB];
+    for (int k = 0; k < NB; ++k)
+    {
+        CPG_ENSURE_OK(cpg_lwr_activations(&lwr, S(6.283185307179586 * k / NB), a, NB));
+        CPG_ENSURE_NEAR(D(a[k]), 1.0, TOL_PSI);
+    }
+    CPG_ENSURE_OK(cpg_lwr_activations(&lwr, S(0.05), a, NB));
+    CPG_ENSURE_OK(cpg_lwr_activations(&lwr, S(0.05 + 6.283185307179586), b, NB));
+    for (int k = 0; k < NB; ++k)
+        CPG_ENSURE_NEAR(D(a[k]), D(b[k]), TOL_PSI);
+    /* just below 2pi the last kernel (c = 2pi 24/25) and kernel 0 (c = 0, wrapped)
+     * are both active for von Mises; for eq (7) kernel 0 is not */
+    CPG_ENSURE_OK(cpg_lwr_activations(&lwr, S(6.2), a, NB));
+    CPG_ENSURE(D(a[0]) > 0.5);
+    d.kernel = CPG_KERNEL_GAUSSIAN;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    CPG_ENSURE_OK(cpg_lwr_activations(&lwr, S(6.2), a, NB));
+    CPG_ENSURE(D(a[0]) < 1e-6);
+    return 0;
+}
+
+/* Eq (6) with given weights against golden.py's full sum. */
+static int test_lwr_predict_golden(void)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    d.learn = false;
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    cpg_scalar w[2 * NB];
+    if (load_weights("weights.csv", w))
+        return 1;
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&lwr, w, 2 * NB));
+    long n = cpg_test_read("predict.csv", buf, MAXN);
+    CPG_ENSURE(n > 0 && n % 3 == 0);
+    for (long i = 0; i < n / 3; ++i)
+    {
+        cpg_scalar f;
+        CPG_ENSURE_OK(cpg_lwr_predict(&lwr, S(buf[3 * i]), S(buf[3 * i + 1]), &f));
+        CPG_ENSURE_NEAR(D(f), buf[3 * i + 2], TOL_F);
+    }
+    return 0;
+}
+
+/* The kernels are a partition of unity: equal local models w_k = (a, b) give
+ * exactly f = r (a cos phi + b sin phi) at every phase. */
+static int test_lwr_predict_partition_of_unity(void)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    cpg_scalar w[2 * NB];
+    for (int k = 0; k < NB; ++k)
+    {
+        w[2 * k] = S(0.4);
+        w[2 * k + 1] = S(-0.25);
+    }
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&lwr, w, 2 * NB));
+    for (int i = 0; i < 200; ++i)
+    {
+        double phi = -7.0 + 0.0713 * i, r = 0.7;
+        cpg_scalar f;
+        CPG_ENSURE_OK(cpg_lwr_predict(&lwr, S(phi), S(r), &f));
+        CPG_ENSURE_NEAR(D(f), r * (0.4 * cos(phi) - 0.25 * sin(phi)), TOL_F);
+    }
+    return 0;
+}
+
+static long load_batch(void)
+{
+    long n = cpg_test_read("batch_data.csv", buf, MAXN * 4);
+    if (n <= 0 || n % 3 != 0)
+        return -1;
+    return n / 3;
+}
+
+static cpg_scalar bphi[MAXN], br[MAXN], bt[MAXN];
+
+/* Batch weighted least squares against golden.py's float64 solve. */
+static int test_lwr_batch_golden(void)
+{
+    long n = load_batch();
+    CPG_ENSURE(n > 100 && n <= MAXN);
+    for (long i = 0; i < n; ++i)
+    {
+        bphi[i] = S(buf[3 * i]);
+        br[i] = S(buf[3 * i + 1]);
+        bt[i] = S(buf[3 * i + 2]);
+    }
+    cpg_scalar ref[2 * NB];
+    if (load_weights("batch_weights.csv", ref))
+        return 1;
+    cpg_lwr_def d = cpg_lwr_default_def();
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    CPG_ENSURE_OK(cpg_lwr_fit_batch(&lwr, bphi, br, bt, (size_t)n));
+    for (int i = 0; i < 2 * NB; ++i)
+        CPG_ENSURE_NEAR(D(lwr.w[i]), D(ref[i]), TOL_W_BATCH);
+    /* P holds A^-1 afterwards: symmetric positive definite, below p0 */
+    for (int k = 0; k < NB; ++k)
+    {
+        const cpg_scalar *p = lwr.P + 3 * k;
+        CPG_ENSURE(D(p[0]) > 0.0 && D(p[2]) > 0.0 && D(p[0]) * D(p[2]) > D(p[1]) * D(p[1]));
+        CPG_ENSURE(D(p[0]) <= 1e4 && D(p[2]) <= 1e4);
+    }
+    return 0;
+}
+
+/* Incremental RLS with lambda = 1 from P = p0 I over the same samples reaches
+ * the batch solution (exact algebraic identity, lwr.h). Tolerance: float RLS
+ * subtracts rank-one terms from P ~ p0 = 1e4 early on, which costs ~1e4 *
+ * 6e-8 = 6e-4 absolute in P while it is large, but mostly in the direction the
+ * later samples dominate; propagated to the weights this
+ * stays below 1e-4 rad (weights ~0.5; 6e-6 was measured). Q16.16 cannot hold p0 = 1e4 with the
+ * needed resolution; its bound is the fixed-point engineer's to state, 0.05 rad. */
+#if defined(CPG_FIXED_POINT)
+#define TOL_W_RLS 5e-2
+#else
+#define TOL_W_RLS 1e-4
+#endif
+static int test_lwr_rls_matches_batch(void)
+{
+    long n = load_batch();
+    CPG_ENSURE(n > 100);
+    for (long i = 0; i < n; ++i)
+    {
+        bphi[i] = S(buf[3 * i]);
+        br[i] = S(buf[3 * i + 1]);
+        bt[i] = S(buf[3 * i + 2]);
+    }
+    cpg_lwr_def d = cpg_lwr_default_def();
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    CPG_ENSURE_OK(cpg_lwr_fit_batch(&lwr, bphi, br, bt, (size_t)n));
+    cpg_scalar wb[2 * NB];
+    CPG_ENSURE_OK(cpg_lwr_get_weights(&lwr, wb, 2 * NB));
+    cpg_lwr_reset(&lwr);
+    for (long i = 0; i < n; ++i)
+        CPG_ENSURE_OK(cpg_lwr_update(&lwr, bphi[i], br[i], bt[i]));
+    double max_dw = 0.0;
+    for (int i = 0; i < 2 * NB; ++i)
+        max_dw = fmax(max_dw, fabs(D(lwr.w[i]) - D(wb[i])));
+    printf("     max |w_rls - w_batch| = %.3g rad over %ld samples\n", max_dw, n);
+    CPG_ENSURE_NEAR(max_dw, 0.0, TOL_W_RLS);
+    /* and the predictions agree too */
+    for (int i = 0; i < 100; ++i)
+    {
+        cpg_scalar f_rls, f_batch;
+        cpg_lwr tmp = lwr;
+        CPG_ENSURE_OK(cpg_lwr_predict(&lwr, S(0.0628 * i), S(1.0), &f_rls));
+        tmp.w = wb;
+        CPG_ENSURE_OK(cpg_lwr_predict(&tmp, S(0.0628 * i), S(1.0), &f_batch));
+        CPG_ENSURE_NEAR(D(f_rls), D(f_batch), TOL_W_RLS);
+    }
+    return 0;
+}
+
+/* With forgetting (lambda < 1) and an excitation that never spans both
+ * regressor directions, P_k grows as P/lambda in the unexcited direction; it
+ * must stay symmetric positive definite and bounded by p0 (PAPER.md 1.5). */
+static int test_lwr_p_bounded(void)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    d.lambda = S(0.9);
+    d.p0 = S(100.0);
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    for (int i = 0; i < 2000; ++i)
+        CPG_ENSURE_OK(cpg_lwr_update(&lwr, S(1.0), S(1.0), S(0.3)));
+    for (int k = 0; k < NB; ++k)
+    {
+        const double p00 = D(lwr.P[3 * k]), p01 = D(lwr.P[3 * k + 1]), p11 = D(lwr.P[3 * k + 2]);
+        CPG_ENSURE(p00 > 0.0 && p11 > 0.0 && p00 * p11 - p01 * p01 > 0.0);
+        CPG_ENSURE(p00 <= 100.0 * (1.0 + 1e-6) && p11 <= 100.0 * (1.0 + 1e-6));
+    }
+    /* the fit at the excited point is right */
+    cpg_scalar f;
+    CPG_ENSURE_OK(cpg_lwr_predict(&lwr, S(1.0), S(1.0), &f));
+    CPG_ENSURE_NEAR(D(f), 0.3, 1e-3);
+    return 0;
+}
+
+/* Only kernels with psi >= psi_min learn from a sample: a far kernel's
+ * weights and P are untouched, and the counters add up. */
+static int test_lwr_update_gate(void)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    const double phi = 2.0;
+    CPG_ENSURE_OK(cpg_lwr_update(&lwr, S(phi), S(1.0), S(0.5)));
+    cpg_scalar psi[NB];
+    CPG_ENSURE_OK(cpg_lwr_activations(&lwr, S(phi), psi, NB));
+    uint32_t active = 0;
+    for (int k = 0; k < NB; ++k)
+    {
+        const bool changed = lwr.w[2 * k] != S(0.0) || lwr.w[2 * k + 1] != S(0.0) ||
+                             lwr.P[3 * k] != d.p0 || lwr.P[3 * k + 2] != d.p0;
+        if (psi[k] >= d.psi_min)
+        {
+            ++active;
+            CPG_ENSURE(changed);
+        }
+        else
+        {
+            CPG_ENSURE(!changed);
+        }
+    }
+    CPG_ENSURE(active >= 3 && lwr.n_updates == active);
+    return 0;
+}
+
+/* learn = false keeps no P: learning calls fail with CPG_ERR_STATE, and
+ * weights round-trip through set/get. */
+static int test_lwr_learn_off(void)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    d.learn = false;
+    cpg_lwr lwr;
+    CPG_ENSURE_OK(cpg_lwr_init(&lwr, &d, storage, CPG_LWR_STORAGE_LEN(NB, 0)));
+    CPG_ENSURE(lwr.P == NULL);
+    cpg_scalar w[2 * NB], w2[2 * NB];
+    if (load_weights("weights.csv", w))
+        return 1;
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&lwr, w, 2 * NB));
+    CPG_ENSURE_OK(cpg_lwr_get_weights(&lwr, w2, 2 * NB));
+    CPG_ENSURE(memcmp(w, w2, sizeof w) == 0);
+    const size_t sz = sizeof lwr;
+    CPG_ENSURE_UNCHANGED(&lwr, sz, cpg_lwr_update(&lwr, S(1.0), S(1.0), S(0.1)), CPG_ERR_STATE);
+    cpg_scalar one = S(1.0);
+    CPG_ENSURE_UNCHANGED(&lwr, sz, cpg_lwr_fit_batch(&lwr, &one, &one, &one, 1), CPG_ERR_STATE);
+    CPG_ENSURE(memcmp(lwr.w, w, sizeof w) == 0);
+    return 0;
+}
+
+/* Snapshot of the struct and its storage, for the error-contract checks. */
+static unsigned char snap[sizeof(cpg_lwr) + sizeof storage];
+static void take(const cpg_lwr *lwr)
+{
+    memcpy(snap, lwr, sizeof *lwr);
+    memcpy(snap + sizeof *lwr, storage, sizeof storage);
+}
+static int same(const cpg_lwr *lwr)
+{
+    return memcmp(snap, lwr, sizeof *lwr) == 0 &&
+           memcmp(snap + sizeof *lwr, storage, sizeof storage) == 0;
+}
+#define ENSURE_LWR_UNCHANGED(call, st)                                                             \
+    do                                                                                             \
+    {                                                                                              \
+        take(&lwr);                                                                                \
+        CPG_ENSURE_STATUS(call, st);                                                               \
+        CPG_ENSURE(same(&lwr));                                                                    \
+    } while (0)
+
+static int test_lwr_bad_inputs(void)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    for (int i = 0; i < 50; ++i)
+        CPG_ENSURE_OK(cpg_lwr_update(&lwr, S(0.13 * i), S(1.0), S(0.2)));
+    const size_t len = sizeof storage / sizeof storage[0];
+    long a0 = cpg_test_asserts;
+
+    /* init */
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(NULL, &d, storage, len), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, NULL, storage, len), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &d, NULL, len), CPG_ERR_ARG);
+    cpg_lwr_def bad = d;
+    bad.internal_cookie = 1;
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_ARG);
+    CPG_ENSURE(cpg_test_asserts == a0 + 4);
+    const int bad_n[] = {-1, 0, 1, CPG_LWR_MAX_BASIS + 1};
+    for (int i = 0; i < 4; ++i)
+    {
+        bad = d;
+        bad.n_basis = bad_n[i];
+        ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_ARG);
+    }
+    bad = d;
+    bad.kernel = (cpg_kernel)7;
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_ARG);
+    const double bad_h[] = {0.0, -1.0};
+    for (int i = 0; i < 2; ++i)
+    {
+        bad = d;
+        bad.h = S(bad_h[i]);
+        ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_ARG);
+    }
+    const double bad_psi[] = {0.0, -0.1, 1.0, 2.0};
+    for (int i = 0; i < 4; ++i)
+    {
+        bad = d;
+        bad.psi_min = S(bad_psi[i]);
+        ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_ARG);
+    }
+    const double bad_lambda[] = {0.0, -0.5, 1.01};
+    for (int i = 0; i < 3; ++i)
+    {
+        bad = d;
+        bad.lambda = S(bad_lambda[i]);
+        ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_ARG);
+    }
+    bad = d;
+    bad.p0 = S(0.0);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_ARG);
+    /* short storage, with and without learning; the max N needs the full buffer */
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &d, storage, CPG_LWR_STORAGE_LEN(NB, 1) - 1),
+                         CPG_ERR_STORAGE);
+    bad = d;
+    bad.learn = false;
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, CPG_LWR_STORAGE_LEN(NB, 0) - 1),
+                         CPG_ERR_STORAGE);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &d, storage, 0), CPG_ERR_STORAGE);
+
+    /* activations, predict, update, fit, weights */
+    cpg_scalar psi[NB], f = S(0.0), w[2 * NB];
+    a0 = cpg_test_asserts;
+    ENSURE_LWR_UNCHANGED(cpg_lwr_activations(NULL, S(0.0), psi, NB), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_activations(&lwr, S(0.0), NULL, NB), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_predict(NULL, S(0.0), S(1.0), &f), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_predict(&lwr, S(0.0), S(1.0), NULL), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_update(NULL, S(0.0), S(1.0), S(0.0)), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_fit_batch(NULL, bphi, br, bt, 10), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_fit_batch(&lwr, NULL, br, bt, 10), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_fit_batch(&lwr, bphi, NULL, bt, 10), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_fit_batch(&lwr, bphi, br, NULL, 10), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_set_weights(NULL, w, 2 * NB), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_set_weights(&lwr, NULL, 2 * NB), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_get_weights(NULL, w, 2 * NB), CPG_ERR_ARG);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_get_weights(&lwr, NULL, 2 * NB), CPG_ERR_ARG);
+    CPG_ENSURE(cpg_test_asserts == a0 + 13);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_activations(&lwr, S(0.0), psi, NB - 1), CPG_ERR_STORAGE);
+    for (int i = 0; i < 2 * NB; ++i)
+        w[i] = S(0.1 * i);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_set_weights(&lwr, w, 2 * NB - 1), CPG_ERR_STORAGE);
+    cpg_scalar w_before[2 * NB];
+    memcpy(w_before, w, sizeof w);
+    CPG_ENSURE_STATUS(cpg_lwr_get_weights(&lwr, w, 2 * NB - 1), CPG_ERR_STORAGE);
+    CPG_ENSURE(memcmp(w, w_before, sizeof w) == 0);
+    for (int i = 0; i < 10; ++i)
+    {
+        bphi[i] = S(0.5 * i);
+        br[i] = S(1.0);
+        bt[i] = S(0.1);
+    }
+    ENSURE_LWR_UNCHANGED(cpg_lwr_fit_batch(&lwr, bphi, br, bt, 0), CPG_ERR_ARG);
+    cpg_lwr_reset(NULL); /* must not crash */
+
+#if CPG_TEST_HAS_NAN
+    const cpg_scalar nan = cpg_test_nan(), inf = cpg_test_inf();
+    bad = d;
+    bad.h = nan;
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_NUMERIC);
+    bad = d;
+    bad.psi_min = inf;
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_NUMERIC);
+    bad = d;
+    bad.lambda = nan;
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_NUMERIC);
+    bad = d;
+    bad.p0 = inf;
+    ENSURE_LWR_UNCHANGED(cpg_lwr_init(&lwr, &bad, storage, len), CPG_ERR_NUMERIC);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_activations(&lwr, nan, psi, NB), CPG_ERR_NUMERIC);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_predict(&lwr, inf, S(1.0), &f), CPG_ERR_NUMERIC);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_predict(&lwr, S(1.0), nan, &f), CPG_ERR_NUMERIC);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_update(&lwr, nan, S(1.0), S(0.0)), CPG_ERR_NUMERIC);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_update(&lwr, S(1.0), inf, S(0.0)), CPG_ERR_NUMERIC);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_update(&lwr, S(1.0), S(1.0), nan), CPG_ERR_NUMERIC);
+    /* a bad sample anywhere in the batch, including the last */
+    for (int at = 0; at < 10; at += 9)
+    {
+        for (int which = 0; which < 3; ++which)
+        {
+            cpg_scalar *arr = which == 0 ? bphi : (which == 1 ? br : bt);
+            cpg_scalar keep = arr[at];
+            arr[at] = nan;
+            ENSURE_LWR_UNCHANGED(cpg_lwr_fit_batch(&lwr, bphi, br, bt, 10), CPG_ERR_NUMERIC);
+            arr[at] = keep;
+        }
+    }
+    w[7] = inf;
+    ENSURE_LWR_UNCHANGED(cpg_lwr_set_weights(&lwr, w, 2 * NB), CPG_ERR_NUMERIC);
+#endif
+    /* and it still learns */
+    CPG_ENSURE_OK(cpg_lwr_fit_batch(&lwr, bphi, br, bt, 10));
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    cpg_test_init(argc, argv);
+    int cpg_failures = 0;
+    CPG_RUN(test_lwr_defaults);
+    CPG_RUN(test_lwr_kernels_golden);
+    CPG_RUN(test_lwr_kernel_shape);
+    CPG_RUN(test_lwr_predict_golden);
+    CPG_RUN(test_lwr_predict_partition_of_unity);
+    CPG_RUN(test_lwr_batch_golden);
+    CPG_RUN(test_lwr_rls_matches_batch);
+    CPG_RUN(test_lwr_p_bounded);
+    CPG_RUN(test_lwr_update_gate);
+    CPG_RUN(test_lwr_learn_off);
+    CPG_RUN(test_lwr_bad_inputs);
+    return cpg_failures != 0;
+}
