@@ -1,0 +1,38 @@
+# sim_box2d: the Box2D planar biped walking on libcpg (C++17).
+enable_language(CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+find_package(box2d 2.4 REQUIRED)
+
+# -Wdouble-promotion is for libcpg (no double there); the sim computes in double on purpose.
+set(CPG_SIM_WARNINGS -Wall -Wextra -pedantic -Wshadow)
+if(CPG_WARNINGS_AS_ERRORS)
+  list(APPEND CPG_SIM_WARNINGS -Werror)
+endif()
+
+# The model, the learning path and the closed loop, shared by the binary,
+# the C API and the tests.
+add_library(cpg_sim STATIC
+  src/biped.cpp
+  src/learn.cpp
+  src/walker.cpp
+  src/sim_api.cpp
+)
+target_include_directories(cpg_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(cpg_sim PUBLIC cpg::cpg box2d::box2d)
+target_compile_options(cpg_sim PRIVATE ${CPG_SIM_WARNINGS})
+set_target_properties(cpg_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(sim_box2d src/main.cpp)
+target_link_libraries(sim_box2d PRIVATE cpg_sim)
+target_compile_options(sim_box2d PRIVATE ${CPG_SIM_WARNINGS})
+
+if(CPG_BUILD_TESTS)
+  add_executable(test_sim_model tests/test_sim_model.cpp)
+  target_include_directories(test_sim_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(test_sim_model PRIVATE cpg_sim)
+  target_compile_options(test_sim_model PRIVATE ${CPG_SIM_WARNINGS})
+  add_test(NAME sim.model COMMAND test_sim_model ${PROJECT_SOURCE_DIR})
+endif()

@@ -1,0 +1,124 @@
+/// @file cpg_sim.h
+/// C API of the Box2D biped simulator (sim_box2d): the 5-link planar robot of
+/// Nakanishi et al. 2004 walking on the libcpg controller tick at 1 kHz.
+/// Used by the sim_box2d binary and wrapped by the Python module cpg.sim.
+///
+/// Usage: cfg = cpg_sim_default_config(); edit fields; cpg_sim_create(&cfg,
+/// &sim, err, sizeof err); cpg_sim_run(sim, seconds); read the state, the log
+/// (one row per tick, columns named by cpg_sim_log_column) and the summary
+/// (JSON); cpg_sim_destroy(sim). All quantities are SI.
+#ifndef CPG_SIM_H
+#define CPG_SIM_H
+
+#ifndef CPG_SIM_CDEF
+#include <stddef.h>
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Actuation of the joints.
+typedef enum cpg_sim_actuation
+{
+    CPG_SIM_ACT_MOTOR = 0, ///< Revolute-joint motors: max torque |tau|, speed target sign(tau) * large.
+    CPG_SIM_ACT_TORQUE = 1 ///< Equal and opposite body torques (ApplyTorque).
+} cpg_sim_actuation;
+
+/// Status of create/step/run.
+typedef enum cpg_sim_status
+{
+    CPG_SIM_OK = 0,        ///< Running, no fall.
+    CPG_SIM_FELL = 1,      ///< The robot fell; the sim stops advancing.
+    CPG_SIM_ERR_ARG = -1,  ///< Bad argument or configuration.
+    CPG_SIM_ERR_IO = -2,   ///< Demo or model file could not be read.
+    CPG_SIM_ERR_CPG = -3   ///< The libcpg controller returned an error.
+} cpg_sim_status;
+
+/// Configuration. Start from cpg_sim_default_config(). Strings are copied at create.
+typedef struct cpg_sim_config
+{
+    const char *demo_csv;      ///< Demonstration CSV to learn from (used if model_file is NULL).
+    const char *model_file;    ///< .cpgmodel file (docs/model_format.md), or NULL.
+    double omega0;             ///< Initial frequency estimate [rad/s].
+    double K;                  ///< Frequency-update gain, eq (19) [-].
+    int adapt;                 ///< 1: eq (19) at heel strikes; 0: fixed omega [-].
+    double r0;                 ///< Relative amplitude [-].
+    double y_m_hip;            ///< Run-time hip offset [rad].
+    double y_m_knee;           ///< Run-time knee offset [rad].
+    double kp_hip;             ///< [N m/rad]
+    double kp_knee;            ///< [N m/rad]
+    double kd;                 ///< Both joint types [N m s/rad].
+    double tau_max;            ///< Torque limit per joint [N m].
+    int torso_locked;          ///< 1: boom holds torso pitch; 0: free pitch.
+    int actuation;             ///< cpg_sim_actuation.
+    double refractory_s;       ///< Heel strikes closer than this to the previous one are ignored [s].
+    double startup_duration;   ///< Controller start-up move [s] (0: CPG from t = 0).
+    double startup_knee_lift;  ///< [rad]
+    double startup_timeout;    ///< [s]
+    double init_hip;           ///< Standing posture, both legs, robot q [rad].
+    double init_knee;          ///< [rad]
+    unsigned seed;             ///< 0: exact posture; else the posture is perturbed by +-init_noise.
+    double init_noise;         ///< [rad]
+    double foot_radius;        ///< [m]
+    double friction;           ///< [-]
+    double scale;              ///< Box2D world units per metre [-].
+    int velocity_iterations;   ///< [-]
+    int position_iterations;   ///< [-]
+    double dt;                 ///< [s]
+    double fall_hip_height;    ///< Fall if the hip goes below this [m].
+    int log;                   ///< 1: keep the per-tick log in memory.
+} cpg_sim_config;
+
+/// Instantaneous state.
+typedef struct cpg_sim_state
+{
+    double t;          ///< [s]
+    double q[4];       ///< Joint angles L hip, L knee, R hip, R knee (robot convention) [rad].
+    double qd[4];      ///< [rad/s]
+    double torque[4];  ///< Last applied torques [N m].
+    double hip_x;      ///< [m]
+    double hip_y;      ///< [m]
+    double omega_hat;  ///< [rad/s]
+    int contact[2];    ///< Raw foot contacts L, R.
+    int steps;         ///< Heel strikes [-].
+    int mode;          ///< Controller mode (cpg_mode).
+    int fell;          ///< 1 if fallen.
+} cpg_sim_state;
+
+typedef struct cpg_sim cpg_sim;
+
+/// Defaults: Table II (r0 0.7, y_m 0 / 0.35, Kp 8 / 6, Kd 0.05), omega0 4.78, K 0.5,
+/// tau_max 3, locked torso, motors, dt 1 ms, iterations 8 / 3, scale 10.
+cpg_sim_config cpg_sim_default_config(void);
+/// Build the robot and the controller (learning from the demo, or reading the model).
+/// @return CPG_SIM_OK or an error; err (may be NULL) receives the message.
+int cpg_sim_create(const cpg_sim_config *cfg, cpg_sim **out, char *err, size_t err_len);
+void cpg_sim_destroy(cpg_sim *sim);
+/// Advance n ticks. @return CPG_SIM_OK, CPG_SIM_FELL, CPG_SIM_ERR_CPG.
+int cpg_sim_step(cpg_sim *sim, long n);
+/// Advance by a duration [s] (rounded to ticks).
+int cpg_sim_run(cpg_sim *sim, double seconds);
+void cpg_sim_get_state(const cpg_sim *sim, cpg_sim_state *out);
+/// Log: rows so far and the fixed number of columns.
+size_t cpg_sim_log_rows(const cpg_sim *sim);
+size_t cpg_sim_log_cols(void);
+/// Column name (NULL if out of range).
+const char *cpg_sim_log_column(size_t i);
+/// Copy rows [first, first + n) row-major into buf (n * cols doubles). @return rows copied.
+size_t cpg_sim_log_copy(const cpg_sim *sim, size_t first, size_t n, double *buf);
+/// Heel-strike events: count and (time [s], leg, step time [s], omega_hat after [rad/s]).
+size_t cpg_sim_events(const cpg_sim *sim, double *buf, size_t max_events);
+/// Summary JSON into buf; returns the length needed (without the NUL).
+size_t cpg_sim_summary_json(const cpg_sim *sim, char *buf, size_t len);
+/// Write the log as CSV. @return CPG_SIM_OK or CPG_SIM_ERR_IO.
+int cpg_sim_write_log(const cpg_sim *sim, const char *path);
+/// Model weights in use: n_basis, and 2 n_basis weights per joint type (human convention) [rad].
+int cpg_sim_model_n_basis(const cpg_sim *sim);
+size_t cpg_sim_model_weights(const cpg_sim *sim, int type, double *buf, size_t len);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CPG_SIM_H */

@@ -1,0 +1,258 @@
+#include "biped.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace cpgsim
+{
+
+namespace
+{
+constexpr int kLegs = 2;
+// Robot shapes share a negative group index: they never collide with each other.
+constexpr int16 kRobotGroup = -1;
+
+b2Vec2 down(double angle, double len)
+{
+    return b2Vec2(static_cast<float>(len * std::sin(angle)), static_cast<float>(-len * std::cos(angle)));
+}
+} // namespace
+
+Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
+{
+    if (!(p.scale > 0.0) || !(p.dt > 0.0) || !(p.foot_radius > 0.0) ||
+        !(p.foot_radius < 0.5 * p.l_shank) || p.velocity_iterations < 1 ||
+        p.position_iterations < 0)
+        throw std::invalid_argument("biped: bad parameters");
+    const double S = p.scale;
+    world_ = std::make_unique<b2World>(b2Vec2(0.0f, static_cast<float>(-p.gravity * S)));
+    world_->SetAllowSleeping(false);
+
+    b2BodyDef gd;
+    ground_ = world_->CreateBody(&gd);
+    b2EdgeShape edge;
+    edge.SetTwoSided(b2Vec2(static_cast<float>(-20.0 * S), 0.0f),
+                     b2Vec2(static_cast<float>(500.0 * S), 0.0f));
+    b2FixtureDef gfd;
+    gfd.shape = &edge;
+    gfd.friction = static_cast<float>(p.friction);
+    gfd.restitution = static_cast<float>(p.restitution);
+    ground_->CreateFixture(&gfd);
+
+    // Standing posture: both legs alike, torso level, foot bottoms on y = 0 at x = 0.
+    const double th = -hip_q;          // thigh body angle
+    const double sh = th - knee_q;     // shank body angle
+    const double lf = p.l_shank - p.foot_radius;  // knee to foot centre
+    const b2Vec2 foot_rel = down(th, p.l_thigh) + down(sh, lf);
+    const b2Vec2 hip(-foot_rel.x, -foot_rel.y + static_cast<float>(p.foot_radius));
+    const b2Vec2 knee = hip + down(th, p.l_thigh);
+
+    torso_ = make_link(hip, 0.02, 0.0, false, nullptr);
+    for (int leg = 0; leg < kLegs; ++leg)
+    {
+        thigh_[leg] = make_link(hip, 0.006, p.l_thigh, false, nullptr);
+        thigh_[leg]->SetTransform(thigh_[leg]->GetPosition(), static_cast<float>(th));
+        shank_[leg] = make_link(knee, 0.004, p.l_shank, true, &foot_[leg]);
+        shank_[leg]->SetTransform(shank_[leg]->GetPosition(), static_cast<float>(sh));
+    }
+
+    // Joints: bodyA/bodyB chosen so that the Box2D angle (angleB - angleA) is the robot q.
+    const float dtorq = 0.0f;
+    for (int leg = 0; leg < kLegs; ++leg)
+    {
+        b2RevoluteJointDef hj;
+        hj.Initialize(thigh_[leg], torso_, b2Vec2(hip.x * static_cast<float>(S), hip.y * static_cast<float>(S)));
+        hj.enableLimit = true;
+        hj.lowerAngle = static_cast<float>(p.hip_lower);
+        hj.upperAngle = static_cast<float>(p.hip_upper);
+        hj.enableMotor = p.use_motors;
+        hj.maxMotorTorque = dtorq;
+        joint_[2 * leg] = static_cast<b2RevoluteJoint *>(world_->CreateJoint(&hj));
+        b2RevoluteJointDef kj;
+        kj.Initialize(shank_[leg], thigh_[leg], b2Vec2(knee.x * static_cast<float>(S), knee.y * static_cast<float>(S)));
+        kj.enableLimit = true;
+        kj.lowerAngle = static_cast<float>(p.knee_lower);
+        kj.upperAngle = static_cast<float>(p.knee_upper);
+        kj.enableMotor = p.use_motors;
+        kj.maxMotorTorque = dtorq;
+        joint_[2 * leg + 1] = static_cast<b2RevoluteJoint *>(world_->CreateJoint(&kj));
+    }
+
+    // Mass data last: SetFixedRotation and CreateFixture reset it (Box2D 2.4).
+    torso_->SetFixedRotation(p.torso_locked);
+    set_mass(torso_, p.m_torso, p.I_torso, 0.0);
+    for (int leg = 0; leg < kLegs; ++leg)
+    {
+        set_mass(thigh_[leg], p.m_thigh, p.I_thigh, p.c_thigh);
+        set_mass(shank_[leg], p.m_shank, p.I_shank, p.c_shank);
+    }
+}
+
+b2Body *Biped::make_link(b2Vec2 origin_m, double half_w, double len, bool foot, b2Fixture **foot_fx)
+{
+    const double S = p_.scale;
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position.Set(origin_m.x * static_cast<float>(S), origin_m.y * static_cast<float>(S));
+    b2Body *b = world_->CreateBody(&bd);
+    b2FixtureDef fd;
+    fd.density = 1.0f;  // overwritten by set_mass; a density of 0 would mean mass 0
+    fd.friction = static_cast<float>(p_.friction);
+    fd.restitution = static_cast<float>(p_.restitution);
+    fd.filter.groupIndex = kRobotGroup;
+    b2PolygonShape box;
+    if (len <= 0.0)
+    {
+        // torso: a small plate centred on the hip
+        box.SetAsBox(static_cast<float>(half_w * S), static_cast<float>(0.005 * S));
+    }
+    else
+    {
+        // link body: from the joint to two foot radii above the link end, so
+        // that only the foot circle reaches the ground in normal walking
+        const double shaft = foot ? len - 2.0 * p_.foot_radius : len;
+        box.SetAsBox(static_cast<float>(half_w * S), static_cast<float>(0.5 * shaft * S),
+                     b2Vec2(0.0f, static_cast<float>(-0.5 * shaft * S)), 0.0f);
+    }
+    fd.shape = &box;
+    b->CreateFixture(&fd);
+    if (foot)
+    {
+        b2CircleShape c;
+        c.m_radius = static_cast<float>(p_.foot_radius * S);
+        c.m_p.Set(0.0f, static_cast<float>(-(len - p_.foot_radius) * S));
+        fd.shape = &c;
+        *foot_fx = b->CreateFixture(&fd);
+    }
+    return b;
+}
+
+void Biped::set_mass(b2Body *b, double m, double I_com, double c)
+{
+    const double S = p_.scale;
+    b2MassData md;
+    md.mass = static_cast<float>(m);
+    md.center.Set(0.0f, static_cast<float>(-c * S));
+    // Box2D wants the inertia about the body origin
+    md.I = static_cast<float>((I_com + m * c * c) * S * S);
+    b->SetMassData(&md);
+}
+
+void Biped::set_torques(const std::array<double, 4> &tau)
+{
+    tau_ = tau;
+}
+
+void Biped::step()
+{
+    const double S2 = p_.scale * p_.scale;
+    for (int j = 0; j < 4; ++j)
+    {
+        b2RevoluteJoint *jt = joint_[j];
+        const double t = tau_[j] * S2;
+        if (p_.use_motors)
+        {
+            // the solver applies exactly |tau| toward the (unreachable) speed target
+            jt->SetMaxMotorTorque(static_cast<float>(std::fabs(t)));
+            jt->SetMotorSpeed(static_cast<float>(t > 0.0 ? p_.motor_speed : (t < 0.0 ? -p_.motor_speed : 0.0)));
+        }
+        else
+        {
+            // equal and opposite: +tau on bodyB (angle B - A grows), -tau on bodyA
+            jt->GetBodyB()->ApplyTorque(static_cast<float>(t), true);
+            jt->GetBodyA()->ApplyTorque(static_cast<float>(-t), true);
+        }
+    }
+    world_->Step(static_cast<float>(p_.dt), p_.velocity_iterations, p_.position_iterations);
+}
+
+std::array<double, 4> Biped::joint_angles() const
+{
+    std::array<double, 4> q{};
+    for (int j = 0; j < 4; ++j)
+        q[j] = joint_[j]->GetJointAngle();
+    return q;
+}
+
+std::array<double, 4> Biped::joint_speeds() const
+{
+    std::array<double, 4> qd{};
+    for (int j = 0; j < 4; ++j)
+        qd[j] = joint_[j]->GetJointSpeed();
+    return qd;
+}
+
+std::array<bool, 2> Biped::foot_contacts() const
+{
+    std::array<bool, 2> c{false, false};
+    for (int leg = 0; leg < kLegs; ++leg)
+        for (const b2ContactEdge *e = shank_[leg]->GetContactList(); e; e = e->next)
+        {
+            const b2Contact *k = e->contact;
+            if (k->IsTouching() && (k->GetFixtureA() == foot_[leg] || k->GetFixtureB() == foot_[leg]))
+                c[leg] = true;
+        }
+    return c;
+}
+
+bool Biped::non_foot_contact() const
+{
+    for (const b2ContactEdge *e = ground_->GetContactList(); e; e = e->next)
+    {
+        const b2Contact *k = e->contact;
+        if (!k->IsTouching())
+            continue;
+        const b2Fixture *f = k->GetFixtureA()->GetBody() == ground_ ? k->GetFixtureB() : k->GetFixtureA();
+        if (f != foot_[0] && f != foot_[1])
+            return true;
+    }
+    return false;
+}
+
+double Biped::hip_x() const { return torso_->GetPosition().x / p_.scale; }
+double Biped::hip_y() const { return torso_->GetPosition().y / p_.scale; }
+double Biped::hip_vx() const { return torso_->GetLinearVelocity().x / p_.scale; }
+double Biped::torso_angle() const { return torso_->GetAngle(); }
+
+double Biped::foot_x(int leg) const
+{
+    const double lf = (p_.l_shank - p_.foot_radius) * p_.scale;
+    return shank_[leg]->GetWorldPoint(b2Vec2(0.0f, static_cast<float>(-lf))).x / p_.scale;
+}
+
+double Biped::foot_y(int leg) const
+{
+    const double lf = (p_.l_shank - p_.foot_radius) * p_.scale;
+    return shank_[leg]->GetWorldPoint(b2Vec2(0.0f, static_cast<float>(-lf))).y / p_.scale;
+}
+
+double Biped::knee_x(int leg) const { return shank_[leg]->GetPosition().x / p_.scale; }
+double Biped::knee_y(int leg) const { return shank_[leg]->GetPosition().y / p_.scale; }
+double Biped::shank_angle(int leg) const { return shank_[leg]->GetAngle(); }
+
+double Biped::total_mass() const
+{
+    double m = torso_->GetMass();
+    for (int leg = 0; leg < kLegs; ++leg)
+        m += thigh_[leg]->GetMass() + shank_[leg]->GetMass();
+    return m;
+}
+
+void Biped::link_mass(int i, double *m, double *I_com, double *c) const
+{
+    const b2Body *b = i == 0 ? torso_ : (i == 1 ? thigh_[0] : (i == 2 ? shank_[0] : (i == 3 ? thigh_[1] : shank_[1])));
+    const double S = p_.scale;
+    const b2Vec2 lc = b->GetLocalCenter();
+    *m = b->GetMass();
+    *c = std::sqrt(static_cast<double>(lc.x) * lc.x + static_cast<double>(lc.y) * lc.y) / S;
+    // GetInertia is about the body origin; for a locked torso Box2D reports 0
+    *I_com = b->GetInertia() / (S * S) - *m * (*c) * (*c);
+}
+
+void Biped::joint_limits(int j, double *lo, double *hi) const
+{
+    *lo = joint_[j]->GetLowerLimit();
+    *hi = joint_[j]->GetUpperLimit();
+}
+
+} // namespace cpgsim

@@ -1,0 +1,106 @@
+// The planar 5-link biped of Nakanishi et al. 2004 (Table I) in Box2D 2.4.
+//
+// Links: torso (link 3), thighs (2, 4), shanks (1, 5) with a round foot at
+// each shank end. Frames: x forward, y up; a link at body angle 0 hangs
+// straight down from its proximal joint, and a positive body angle swings its
+// lower end forward.
+//
+// Joint angles in the robot convention the controller expects (cpg_sensors):
+//   hip  q = torso angle - thigh angle   (thigh forward of the torso is q < 0)
+//   knee q = thigh angle - shank angle   (knee flexion, shank behind the thigh, q > 0)
+// With the controller's sign (hip -1, knee +1, the paper's footnote 3) the
+// human hip flexion (+) therefore moves the thigh forward and the human knee
+// flexion (+) bends the knee. A positive torque drives its q up.
+//
+// Units: Box2D works in world units of 1/scale metre (the robot is simulated
+// `scale` times larger, gravity scaled by the same factor, so time and masses
+// are unchanged and the motion is identical in metres). The reason is Box2D
+// 2.4's compiled-in length tolerances: b2_linearSlop = 5 mm and the polygon
+// skin 10 mm, too large for a 0.4 m robot with a 10 mm foot. At scale 10 they
+// become 0.5 mm and 1 mm. All values passed in and out of this class are SI.
+#pragma once
+
+#include <box2d/box2d.h>
+
+#include <array>
+#include <memory>
+#include <string>
+
+namespace cpgsim
+{
+
+/// Robot and world parameters (SI units).
+struct BipedParams
+{
+    double m_torso = 1.0, m_thigh = 0.43, m_shank = 0.05;            ///< Table I [kg]
+    double l_torso = 0.01, l_thigh = 0.2, l_shank = 0.2;             ///< Table I [m]
+    double I_torso = 4.33e-4, I_thigh = 4.29e-4, I_shank = 1.75e-4;  ///< about the COM [kg m^2]
+    double c_thigh = 0.1, c_shank = 0.1;  ///< COM distance from the proximal joint [m]
+    double foot_radius = 0.01;            ///< [m]; the foot bottom is l_shank from the knee
+    double friction = 1.0;                ///< Coulomb coefficient, foot and ground [-]
+    double restitution = 0.0;             ///< [-]
+    double gravity = 9.81;                ///< [m/s^2]
+    double scale = 10.0;                  ///< Box2D world units per metre [-]
+    bool torso_locked = true;             ///< Boom holds the torso pitch (x, y free).
+    double hip_lower = -2.0, hip_upper = 2.0;   ///< hip limits, robot q [rad]
+    double knee_lower = 0.0, knee_upper = 2.6;  ///< knee limits: no hyperextension [rad]
+    bool use_motors = true;               ///< true: joint motors; false: ApplyTorque pairs
+    double motor_speed = 1000.0;          ///< motor speed target magnitude [rad/s]
+    int velocity_iterations = 8, position_iterations = 3;  ///< solver iterations [-]
+    double dt = 0.001;                    ///< [s]
+};
+
+/// Joint order as cpg_joint: L hip, L knee, R hip, R knee. Leg order L, R.
+class Biped
+{
+  public:
+    /// Builds the world with the robot standing: both legs at (hip q, knee q),
+    /// both feet touching the ground at x = 0, zero velocity.
+    Biped(const BipedParams &p, double hip_q, double knee_q);
+    Biped(const Biped &) = delete;
+    Biped &operator=(const Biped &) = delete;
+
+    /// Set the joint torques for the next step (robot convention) [N m].
+    void set_torques(const std::array<double, 4> &tau);
+    /// One Box2D step of dt.
+    void step();
+
+    std::array<double, 4> joint_angles() const;      ///< robot q [rad]
+    std::array<double, 4> joint_speeds() const;      ///< robot qd [rad/s]
+    std::array<bool, 2> foot_contacts() const;       ///< raw, touching the ground
+    /// True if a shape other than a foot touches the ground.
+    bool non_foot_contact() const;
+    double hip_x() const;                             ///< [m]
+    double hip_y() const;                             ///< [m]
+    double hip_vx() const;                            ///< [m/s]
+    double torso_angle() const;                       ///< [rad]
+    double foot_x(int leg) const;                     ///< foot centre [m]
+    double foot_y(int leg) const;                     ///< foot centre [m]
+    double knee_x(int leg) const;                     ///< [m]
+    double knee_y(int leg) const;                     ///< [m]
+    double shank_angle(int leg) const;                ///< body angle [rad]
+    double total_mass() const;                        ///< [kg]
+    /// Mass [kg], COM inertia [kg m^2] and COM distance from the body origin [m]
+    /// of link i (0 torso, 1 L thigh, 2 L shank, 3 R thigh, 4 R shank), read
+    /// back from Box2D.
+    void link_mass(int i, double *m, double *I_com, double *c) const;
+    /// Joint limits as Box2D holds them (robot q) [rad].
+    void joint_limits(int j, double *lo, double *hi) const;
+    const BipedParams &params() const { return p_; }
+    b2World &world() { return *world_; }
+
+  private:
+    b2Body *make_link(b2Vec2 origin_m, double half_w, double len, bool foot, b2Fixture **foot_fx);
+    void set_mass(b2Body *b, double m, double I_com, double c);
+
+    BipedParams p_;
+    std::unique_ptr<b2World> world_;
+    b2Body *ground_ = nullptr;
+    b2Body *torso_ = nullptr;
+    std::array<b2Body *, 2> thigh_{}, shank_{};
+    std::array<b2Fixture *, 2> foot_{};
+    std::array<b2RevoluteJoint *, 4> joint_{};
+    std::array<double, 4> tau_{};
+};
+
+} // namespace cpgsim

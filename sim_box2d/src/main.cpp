@@ -1,0 +1,216 @@
+// sim_box2d: walk the Box2D biped on the libcpg controller, print the summary.
+#include "cpg_sim.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+const char *kDefaultDemo = "data/gait/opensim_subject01_walk_right_cycle.csv";
+
+void usage(FILE *f)
+{
+    std::fprintf(f,
+        "usage: sim_box2d [options]\n"
+        "Walk the planar 5-link biped (Nakanishi et al. 2004, Table I) in Box2D on the libcpg\n"
+        "controller at 1 kHz: stand still, start-up step, CPG with phase reset and frequency\n"
+        "adaptation (eqs 18-20). Prints the summary JSON to stdout.\n\n"
+        "  --duration S        simulated time [s] (default 20)\n"
+        "  --K k               frequency-update gain, eq (19) (default 0.5)\n"
+        "  --omega0 w          initial frequency [rad/s] (default 4.78)\n"
+        "  --no-adapt          keep omega fixed at omega0\n"
+        "  --demo CSV          learn from this demonstration (default %s)\n"
+        "  --model FILE        use a learned .cpgmodel (docs/model_format.md) instead\n"
+        "  --log FILE.csv      write the per-tick log\n"
+        "  --summary FILE.json write the summary JSON (also printed to stdout)\n"
+        "  --seed N            0: exact standing posture; N > 0 perturbs it by +-init-noise\n"
+        "  --init-noise RAD    posture perturbation for --seed (default 0.02)\n"
+        "  --torso locked|free boom holds the torso pitch (default locked) or not\n"
+        "  --tau-max NM        torque limit per joint [N m] (default 3)\n"
+        "  --actuation motor|torque  joint motors (default) or equal/opposite body torques\n"
+        "  --r0 R --ym-hip RAD --ym-knee RAD --kp-hip G --kp-knee G --kd G   CPG/PD (Table II defaults)\n"
+        "  --startup S --knee-lift RAD --startup-timeout S   start-up move (0.5, 0.4, 0.5)\n"
+        "  --refractory S      ignore heel strikes closer than S to the previous (0.1)\n"
+        "  --init-hip RAD --init-knee RAD   standing posture, robot convention (0, 0)\n"
+        "  --foot-radius M --friction MU --scale UNITS_PER_M --iterations V,P --dt S\n"
+        "  --quiet             no progress line\n"
+        "  --help              this text\n",
+        kDefaultDemo);
+}
+
+bool num(const char *s, double *out)
+{
+    char *end = nullptr;
+    *out = std::strtod(s, &end);
+    return end != s && *end == '\0';
+}
+} // namespace
+
+int main(int argc, char **argv)
+{
+    cpg_sim_config c = cpg_sim_default_config();
+    std::string demo = kDefaultDemo, model, log_path, summary_path;
+    double duration = 20.0;
+    bool quiet = false;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        auto val = [&]() -> const char * {
+            if (i + 1 >= argc)
+            {
+                std::fprintf(stderr, "sim_box2d: %s needs a value\n", a.c_str());
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        auto dval = [&]() {
+            const char *s = val();
+            double v;
+            if (!num(s, &v))
+            {
+                std::fprintf(stderr, "sim_box2d: %s: not a number: '%s'\n", a.c_str(), s);
+                std::exit(2);
+            }
+            return v;
+        };
+        if (a == "--help" || a == "-h")
+        {
+            usage(stdout);
+            return 0;
+        }
+        else if (a == "--duration") duration = dval();
+        else if (a == "--K") c.K = dval();
+        else if (a == "--omega0") c.omega0 = dval();
+        else if (a == "--no-adapt") c.adapt = 0;
+        else if (a == "--demo") demo = val();
+        else if (a == "--model") model = val();
+        else if (a == "--log") log_path = val();
+        else if (a == "--summary") summary_path = val();
+        else if (a == "--seed")
+        {
+            const double v = dval();
+            if (v < 0 || v != static_cast<double>(static_cast<unsigned>(v)))
+            {
+                std::fprintf(stderr, "sim_box2d: --seed needs a non-negative integer\n");
+                return 2;
+            }
+            c.seed = static_cast<unsigned>(v);
+        }
+        else if (a == "--init-noise") c.init_noise = dval();
+        else if (a == "--torso")
+        {
+            const std::string v = val();
+            if (v != "locked" && v != "free")
+            {
+                std::fprintf(stderr, "sim_box2d: --torso locked|free\n");
+                return 2;
+            }
+            c.torso_locked = v == "locked";
+        }
+        else if (a == "--tau-max") c.tau_max = dval();
+        else if (a == "--actuation")
+        {
+            const std::string v = val();
+            if (v != "motor" && v != "torque")
+            {
+                std::fprintf(stderr, "sim_box2d: --actuation motor|torque\n");
+                return 2;
+            }
+            c.actuation = v == "motor" ? CPG_SIM_ACT_MOTOR : CPG_SIM_ACT_TORQUE;
+        }
+        else if (a == "--r0") c.r0 = dval();
+        else if (a == "--ym-hip") c.y_m_hip = dval();
+        else if (a == "--ym-knee") c.y_m_knee = dval();
+        else if (a == "--kp-hip") c.kp_hip = dval();
+        else if (a == "--kp-knee") c.kp_knee = dval();
+        else if (a == "--kd") c.kd = dval();
+        else if (a == "--startup") c.startup_duration = dval();
+        else if (a == "--refractory") c.refractory_s = dval();
+        else if (a == "--knee-lift") c.startup_knee_lift = dval();
+        else if (a == "--startup-timeout") c.startup_timeout = dval();
+        else if (a == "--init-hip") c.init_hip = dval();
+        else if (a == "--init-knee") c.init_knee = dval();
+        else if (a == "--foot-radius") c.foot_radius = dval();
+        else if (a == "--friction") c.friction = dval();
+        else if (a == "--scale") c.scale = dval();
+        else if (a == "--dt") c.dt = dval();
+        else if (a == "--fall-height") c.fall_hip_height = dval();
+        else if (a == "--iterations")
+        {
+            const char *s = val();
+            if (std::sscanf(s, "%d,%d", &c.velocity_iterations, &c.position_iterations) != 2)
+            {
+                std::fprintf(stderr, "sim_box2d: --iterations V,P\n");
+                return 2;
+            }
+        }
+        else if (a == "--quiet") quiet = true;
+        else
+        {
+            std::fprintf(stderr, "sim_box2d: unknown option '%s' (see --help)\n", a.c_str());
+            return 2;
+        }
+    }
+    if (!(duration >= 0.0))
+    {
+        std::fprintf(stderr, "sim_box2d: --duration must be >= 0\n");
+        return 2;
+    }
+    if (!model.empty())
+        c.model_file = model.c_str();
+    else
+        c.demo_csv = demo.c_str();
+    c.log = log_path.empty() ? 0 : 1;
+
+    cpg_sim *sim = nullptr;
+    char err[512];
+    if (cpg_sim_create(&c, &sim, err, sizeof err) != CPG_SIM_OK)
+    {
+        std::fprintf(stderr, "sim_box2d: %s\n", err);
+        return 1;
+    }
+    // run in 1 s chunks so long runs show progress
+    int rc = CPG_SIM_OK;
+    const long total = static_cast<long>(duration / c.dt + 0.5);
+    const long chunk = static_cast<long>(1.0 / c.dt + 0.5);
+    const bool progress = !quiet && duration > 10.0;
+    for (long done = 0; done < total && rc == CPG_SIM_OK; done += chunk)
+    {
+        rc = cpg_sim_step(sim, std::min(chunk, total - done));
+        if (progress)
+        {
+            cpg_sim_state s;
+            cpg_sim_get_state(sim, &s);
+            std::fprintf(stderr, "\rsim_box2d: t = %6.1f / %.1f s, steps %4d, omega %.3f rad/s, x %.2f m",
+                         s.t, duration, s.steps, s.omega_hat, s.hip_x);
+        }
+    }
+    if (progress)
+        std::fprintf(stderr, "\n");
+    if (rc == CPG_SIM_ERR_CPG)
+        std::fprintf(stderr, "sim_box2d: controller error (see cpg_error in the summary)\n");
+    const size_t n = cpg_sim_summary_json(sim, nullptr, 0);
+    std::vector<char> buf(n + 1);
+    cpg_sim_summary_json(sim, buf.data(), buf.size());
+    std::fputs(buf.data(), stdout);
+    int status = 0;
+    if (!summary_path.empty())
+    {
+        FILE *f = std::fopen(summary_path.c_str(), "w");
+        if (f == nullptr || std::fputs(buf.data(), f) < 0 || std::fclose(f) != 0)
+        {
+            std::fprintf(stderr, "sim_box2d: cannot write '%s'\n", summary_path.c_str());
+            status = 1;
+        }
+    }
+    if (!log_path.empty() && cpg_sim_write_log(sim, log_path.c_str()) != CPG_SIM_OK)
+    {
+        std::fprintf(stderr, "sim_box2d: cannot write '%s'\n", log_path.c_str());
+        status = 1;
+    }
+    cpg_sim_destroy(sim);
+    return status;
+}
