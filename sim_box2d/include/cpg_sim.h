@@ -45,6 +45,7 @@ typedef struct cpg_sim_config
     int adapt;                 ///< 1: eq (19) at heel strikes; 0: fixed omega [-].
     double r0;                 ///< Relative amplitude [-].
     double y_m_hip;            ///< Run-time hip offset [rad].
+    int y_m_hip_symmetric;     ///< 1: choose y_m_hip so the legs are symmetric at heel strike (overrides y_m_hip).
     double y_m_knee;           ///< Run-time knee offset [rad].
     double kp_hip;             ///< [N m/rad]
     double kp_knee;            ///< [N m/rad]
@@ -88,9 +89,13 @@ typedef struct cpg_sim_state
 
 typedef struct cpg_sim cpg_sim;
 
-/// Defaults: Table II (r0 0.7, y_m 0 / 0.35, Kp 8 / 6, Kd 0.05), omega0 4.78, K 0.5,
+/// Defaults: the walking set found by scripts/param_search.py: Table II (r0 0.7,
+/// y_m knee 0.35, Kp 8 / 6) except Kd 0.2 (Table II: 0.05) and a hip offset that
+/// centres the heel-strike posture (Table II: y_m hip 0); omega0 4.78, K 0.5,
 /// tau_max 3, locked torso, motors, dt 1 ms, iterations 8 / 3, scale 10.
 cpg_sim_config cpg_sim_default_config(void);
+/// The defaults with the paper's Table II values exactly (Kd 0.05, y_m hip 0).
+cpg_sim_config cpg_sim_paper_config(void);
 /// Build the robot and the controller (learning from the demo, or reading the model).
 /// @return CPG_SIM_OK or an error; err (may be NULL) receives the message.
 int cpg_sim_create(const cpg_sim_config *cfg, cpg_sim **out, char *err, size_t err_len);

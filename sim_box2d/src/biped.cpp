@@ -44,7 +44,7 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
     const double sh = th - knee_q;     // shank body angle
     const double lf = p.l_shank - p.foot_radius;  // knee to foot centre
     const b2Vec2 foot_rel = down(th, p.l_thigh) + down(sh, lf);
-    const b2Vec2 hip(-foot_rel.x, -foot_rel.y + static_cast<float>(p.foot_radius));
+    const b2Vec2 hip(-foot_rel.x, -foot_rel.y + static_cast<float>(p.foot_radius + p.lift));
     const b2Vec2 knee = hip + down(th, p.l_thigh);
 
     torso_ = make_link(hip, 0.02, 0.0, false, nullptr);

@@ -48,6 +48,7 @@ struct BipedParams
     double motor_speed = 1000.0;          ///< motor speed target magnitude [rad/s]
     int velocity_iterations = 8, position_iterations = 3;  ///< solver iterations [-]
     double dt = 0.001;                    ///< [s]
+    double lift = 0.0;                    ///< initial height of the foot bottoms above ground (tests) [m]
 };
 
 /// Joint order as cpg_joint: L hip, L knee, R hip, R knee. Leg order L, R.

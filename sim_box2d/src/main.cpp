@@ -31,7 +31,10 @@ void usage(FILE *f)
         "  --torso locked|free boom holds the torso pitch (default locked) or not\n"
         "  --tau-max NM        torque limit per joint [N m] (default 3)\n"
         "  --actuation motor|torque  joint motors (default) or equal/opposite body torques\n"
-        "  --r0 R --ym-hip RAD --ym-knee RAD --kp-hip G --kp-knee G --kd G   CPG/PD (Table II defaults)\n"
+        "  --paper             Table II exactly (Kd 0.05, y_m hip 0); the defaults use Kd 0.2 and\n"
+        "                      --ym-hip sym, the walking set of scripts/param_search.py\n"
+        "  --r0 R --ym-hip RAD|sym --ym-knee RAD --kp-hip G --kp-knee G --kd G   CPG/PD\n"
+        "                      (defaults 0.7, sym, 0.35, 8, 6, 0.2; sym centres the heel-strike posture)\n"
         "  --startup S --knee-lift RAD --startup-timeout S   start-up move (0.5, 0.4, 0.5)\n"
         "  --refractory S      ignore heel strikes closer than S to the previous (0.1)\n"
         "  --init-hip RAD --init-knee RAD   standing posture, robot convention (0, 0)\n"
@@ -52,6 +55,10 @@ bool num(const char *s, double *out)
 int main(int argc, char **argv)
 {
     cpg_sim_config c = cpg_sim_default_config();
+    // --paper first, so later options override its values
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == "--paper")
+            c = cpg_sim_paper_config();
     std::string demo = kDefaultDemo, model, log_path, summary_path;
     double duration = 20.0;
     bool quiet = false;
@@ -122,7 +129,19 @@ int main(int argc, char **argv)
             c.actuation = v == "motor" ? CPG_SIM_ACT_MOTOR : CPG_SIM_ACT_TORQUE;
         }
         else if (a == "--r0") c.r0 = dval();
-        else if (a == "--ym-hip") c.y_m_hip = dval();
+        else if (a == "--ym-hip")
+        {
+            if (i + 1 < argc && std::string(argv[i + 1]) == "sym")
+            {
+                ++i;
+                c.y_m_hip_symmetric = 1;
+            }
+            else
+            {
+                c.y_m_hip = dval();
+                c.y_m_hip_symmetric = 0;
+            }
+        }
         else if (a == "--ym-knee") c.y_m_knee = dval();
         else if (a == "--kp-hip") c.kp_hip = dval();
         else if (a == "--kp-knee") c.kp_knee = dval();
@@ -148,6 +167,7 @@ int main(int argc, char **argv)
             }
         }
         else if (a == "--quiet") quiet = true;
+        else if (a == "--paper") continue;
         else
         {
             std::fprintf(stderr, "sim_box2d: unknown option '%s' (see --help)\n", a.c_str());

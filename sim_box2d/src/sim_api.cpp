@@ -41,10 +41,11 @@ cpg_sim_config cpg_sim_default_config(void)
     c.adapt = 1;
     c.r0 = 0.7;
     c.y_m_hip = 0.0;
+    c.y_m_hip_symmetric = 1;  // Table II: y_m_hip 0
     c.y_m_knee = 0.35;
     c.kp_hip = 8.0;
     c.kp_knee = 6.0;
-    c.kd = 0.05;
+    c.kd = 0.2;  // Table II: 0.05 (see cpg_sim_paper_config)
     c.tau_max = 3.0;
     c.torso_locked = 1;
     c.actuation = CPG_SIM_ACT_MOTOR;
@@ -64,6 +65,15 @@ cpg_sim_config cpg_sim_default_config(void)
     c.dt = 0.001;
     c.fall_hip_height = 0.25;
     c.log = 1;
+    return c;
+}
+
+cpg_sim_config cpg_sim_paper_config(void)
+{
+    cpg_sim_config c = cpg_sim_default_config();
+    c.kd = 0.05;
+    c.y_m_hip = 0.0;
+    c.y_m_hip_symmetric = 0;
     return c;
 }
 

@@ -150,7 +150,18 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
     def.startup_knee_lift = S(cfg.startup_knee_lift);
     def.startup_timeout = S(cfg.startup_timeout);
     storage_.resize(cpg_controller_storage_len(def.lwr.n_basis, false));
-    const cpg_status s = cpg_controller_init(&ctl_, &def, storage_.data(), storage_.size());
+    cpg_status s = cpg_controller_init(&ctl_, &def, storage_.data(), storage_.size());
+    if (s == CPG_OK && cfg.y_m_hip_symmetric)
+    {
+        // The human hip pattern is asymmetric (about +10 deg at heel strike, -20 deg at
+        // toe-off at r0 0.7): a level torso would put the trailing leg further back than
+        // the leading leg forward. y_m shifts the limit cycle exactly (eqs 4-5 are linear
+        // in y - y_m), so centre the heel-strike posture: y(0) + y(pi) = 0.
+        const double c0 = D(ctl_.cycle_y[CPG_TYPE_HIP][0]), c1 = D(ctl_.cycle_y[CPG_TYPE_HIP][1]);
+        cfg_.y_m_hip = cfg.y_m_hip - 0.5 * (c0 + c1);
+        def.dmp[CPG_TYPE_HIP].y_m = S(cfg_.y_m_hip);
+        s = cpg_controller_init(&ctl_, &def, storage_.data(), storage_.size());
+    }
     if (s != CPG_OK)
         throw std::invalid_argument(std::string("controller init: ") + cpg_status_str(s));
     omega_hat_ = cfg.omega0;
@@ -405,7 +416,8 @@ std::string Walker::summary_json() const
       << ", \"position_iterations\": " << cfg_.position_iterations << ", \"scale\": " << jnum(cfg_.scale)
       << ", \"omega0\": " << jnum(cfg_.omega0) << ", \"K\": " << jnum(cfg_.K)
       << ", \"adapt\": " << (cfg_.adapt ? "true" : "false") << ", \"r0\": " << jnum(cfg_.r0)
-      << ", \"y_m_hip\": " << jnum(cfg_.y_m_hip) << ", \"y_m_knee\": " << jnum(cfg_.y_m_knee)
+      << ", \"y_m_hip\": " << jnum(cfg_.y_m_hip)
+      << ", \"y_m_hip_symmetric\": " << (cfg_.y_m_hip_symmetric ? "true" : "false") << ", \"y_m_knee\": " << jnum(cfg_.y_m_knee)
       << ", \"kp_hip\": " << jnum(cfg_.kp_hip) << ", \"kp_knee\": " << jnum(cfg_.kp_knee)
       << ", \"kd\": " << jnum(cfg_.kd) << ", \"tau_max_Nm\": " << jnum(cfg_.tau_max)
       << ", \"torso\": " << (cfg_.torso_locked ? "\"locked\"" : "\"free\"")

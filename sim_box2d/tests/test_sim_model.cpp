@@ -1,1 +1,287 @@
-int main() { return 0; }
+// Model tests of sim_box2d: Table I masses as Box2D holds them, joint limits,
+// contact chatter turned into one heel strike by the controller's network,
+// motor vs torque actuation, determinism, the learning path and the model file.
+// Usage: test_sim_model <project source dir>
+#include "biped.hpp"
+#include "learn.hpp"
+#include "walker.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace
+{
+int g_fail = 0;
+std::string g_root;
+
+#define ENSURE(c)                                                                 \
+    do                                                                            \
+    {                                                                             \
+        if (!(c))                                                                 \
+        {                                                                         \
+            std::printf("%s:%d: ENSURE(%s) failed\n", __FILE__, __LINE__, #c);    \
+            return 1;                                                             \
+        }                                                                         \
+    } while (0)
+#define ENSURE_NEAR(a, b, tol)                                                                 \
+    do                                                                                         \
+    {                                                                                          \
+        const double a_ = (a), b_ = (b);                                                       \
+        if (!(std::fabs(a_ - b_) <= (tol)))                                                    \
+        {                                                                                      \
+            std::printf("%s:%d: %s = %.9g, %s = %.9g, tol %g\n", __FILE__, __LINE__, #a, a_,   \
+                        #b, b_, static_cast<double>(tol));                                     \
+            return 1;                                                                          \
+        }                                                                                      \
+    } while (0)
+
+std::string demo_path() { return g_root + "/data/gait/opensim_subject01_walk_right_cycle.csv"; }
+
+// Table I, read back from Box2D after SetMassData (free torso, so its inertia is kept).
+int test_masses_table1()
+{
+    cpgsim::BipedParams p;
+    p.torso_locked = false;
+    cpgsim::Biped b(p, 0.0, 0.0);
+    ENSURE_NEAR(b.total_mass(), 1.96, 1e-6);
+    const double m[5] = {1.0, 0.43, 0.05, 0.43, 0.05};
+    const double I[5] = {4.33e-4, 4.29e-4, 1.75e-4, 4.29e-4, 1.75e-4};
+    const double c[5] = {0.0, 0.1, 0.1, 0.1, 0.1};
+    for (int i = 0; i < 5; ++i)
+    {
+        double mi, Ii, ci;
+        b.link_mass(i, &mi, &Ii, &ci);
+        ENSURE_NEAR(mi, m[i], 1e-6);
+        ENSURE_NEAR(Ii, I[i], 1e-7);
+        ENSURE_NEAR(ci, c[i], 1e-6);
+    }
+    // locked torso: SetFixedRotation must not have dropped the mass (set last)
+    cpgsim::BipedParams pl;
+    cpgsim::Biped bl(pl, 0.0, 0.0);
+    ENSURE_NEAR(bl.total_mass(), 1.96, 1e-6);
+    return 0;
+}
+
+// Knees cannot hyperextend even when driven into the limit; the posture is standing.
+int test_knee_limit()
+{
+    cpgsim::BipedParams p;
+    cpgsim::Biped b(p, 0.1, 0.3);
+    double lo, hi;
+    b.joint_limits(1, &lo, &hi);
+    ENSURE_NEAR(lo, 0.0, 1e-9);
+    ENSURE(hi > 2.0);
+    double qmin = 1.0;
+    for (int k = 0; k < 500; ++k)
+    {
+        b.set_torques({0.0, -3.0, 0.0, -3.0});  // full extension torque on both knees
+        b.step();
+        const auto q = b.joint_angles();
+        qmin = std::min(qmin, std::min(q[1], q[3]));
+    }
+    // Box2D allows b2_angularSlop (2 degrees) of limit violation
+    ENSURE(qmin > -0.035);
+    ENSURE(qmin < 0.05);  // and the torque really drove the knees to the limit
+    return 0;
+}
+
+// Drop the standing robot from 3 cm: raw Box2D contacts may chatter; the
+// controller's network turns the landing into exactly one heel strike.
+int test_chatter_one_heel_strike()
+{
+    cpgsim::BipedParams p;
+    p.lift = 0.03;
+    cpgsim::Biped b(p, 0.0, 0.2);
+    cpg_gait_def gd = cpg_gait_default_def();
+    gd.alternate = false;  // any touchdown counts: the strictest case for chatter
+    cpg_gait g;
+    ENSURE(cpg_gait_init(&g, &gd) == CPG_OK);
+    int rises = 0, strikes = 0;
+    bool prev[2] = {false, false};
+    const auto q0 = b.joint_angles();
+    for (int k = 0; k < 400; ++k)
+    {
+        const auto q = b.joint_angles();
+        const auto qd = b.joint_speeds();
+        std::array<double, 4> tau{};
+        for (int j = 0; j < 4; ++j)  // stiff hold of the initial posture
+            tau[static_cast<size_t>(j)] = std::max(-3.0, std::min(3.0, 30.0 * (q0[static_cast<size_t>(j)] - q[static_cast<size_t>(j)]) - 0.5 * qd[static_cast<size_t>(j)]));
+        b.set_torques(tau);
+        b.step();
+        const auto c = b.foot_contacts();
+        bool cc[2] = {c[0], c[1]};
+        for (int l = 0; l < 2; ++l)
+        {
+            rises += (cc[l] && !prev[l]) ? 1 : 0;
+            prev[l] = cc[l];
+        }
+        cpg_gait_event ev;
+        ENSURE(cpg_gait_step(&g, cc, cpg_from_float(0.001f), &ev) == CPG_OK);
+        strikes += ev.heel_strike != CPG_LEG_NONE ? 1 : 0;
+    }
+    std::printf("  drop: %d raw contact rises, %d heel strike(s)\n", rises, strikes);
+    ENSURE(rises >= 2);  // both feet landed
+    ENSURE(strikes == 1);
+    return 0;
+}
+
+cpg_sim_config walk_config()
+{
+    cpg_sim_config c = cpg_sim_default_config();
+    static std::string demo;
+    demo = demo_path();
+    c.demo_csv = demo.c_str();
+    return c;
+}
+
+// Motor actuation and equal/opposite body torques give the same gait: the same
+// motion until the first touchdowns, and the same step time and speed after 15 s
+// (contacts amplify float differences, so later samples drift apart in phase).
+int test_motor_vs_torque()
+{
+    cpg_sim_config c = walk_config();
+    cpgsim::Walker a(c);
+    c.actuation = CPG_SIM_ACT_TORQUE;
+    cpgsim::Walker b(c);
+    ENSURE(a.step(15000) == CPG_SIM_OK);
+    ENSURE(b.step(15000) == CPG_SIM_OK);
+    const auto &la = a.log(), &lb = b.log();
+    ENSURE(la.size() == lb.size());
+    double emax = 0.0;
+    for (size_t i = 0; i < 300 * cpgsim::kLogCols; i += cpgsim::kLogCols)
+        for (size_t j = 1; j <= 4; ++j)
+            emax = std::max(emax, std::fabs(la[i + j] - lb[i + j]));
+    auto tail_mean = [](const std::vector<cpgsim::StepEvent> &ev, bool omega) {
+        double s = 0.0;
+        for (size_t i = ev.size() - 10; i < ev.size(); ++i)
+            s += omega ? ev[i].omega_hat : ev[i].t_step;
+        return s / 10.0;
+    };
+    ENSURE(a.events().size() > 20 && b.events().size() > 20);
+    const double ta = tail_mean(a.events(), false), tb = tail_mean(b.events(), false);
+    std::printf("  motor vs torque: first 0.3 s max angle difference %.2e rad; step time %.4f vs %.4f s\n",
+                emax, ta, tb);
+    ENSURE(emax < 1e-3);
+    ENSURE_NEAR(ta, tb, 0.02 * ta);
+    return 0;
+}
+
+// Same inputs, same log, bit for bit.
+int test_deterministic()
+{
+    cpg_sim_config c = walk_config();
+    cpgsim::Walker a(c), b(c);
+    ENSURE(a.step(2000) == CPG_SIM_OK);
+    ENSURE(b.step(2000) == CPG_SIM_OK);
+    ENSURE(a.log() == b.log());
+    return 0;
+}
+
+// The learning path: the resampled Fourier fit passes through the CSV samples,
+// and the DMP learned through libcpg reproduces it (PAPER.md 2 #6: rms < 0.01 rad).
+int test_learning()
+{
+    const cpgsim::Demo d = cpgsim::load_demo(demo_path());
+    ENSURE_NEAR(d.period_s, 1.23333, 1e-4);
+    ENSURE_NEAR(d.dt * static_cast<double>(d.y[0].size()), d.period_s, 1e-9);
+    // CSV row 0 (t = 0): hip 13.4955 deg, knee -2.5543 deg
+    ENSURE_NEAR(d.y[0][0], 13.4955 * M_PI / 180.0, 0.01);
+    ENSURE_NEAR(d.y[1][0], -2.5543 * M_PI / 180.0, 0.01);
+    // CSV at t = 0.91667 s: knee 69.3709 deg (the swing peak)
+    const size_t k = static_cast<size_t>(std::lround(0.91667 / d.dt));
+    ENSURE_NEAR(d.y[1][k], 69.3709 * M_PI / 180.0, 0.01);
+    const cpgsim::Model m = cpgsim::learn_model(d, "test");
+    std::printf("  learned: rms hip %.4f knee %.4f rad\n", m.fit_rms[0], m.fit_rms[1]);
+    ENSURE(m.fit_rms[0] < 0.01 && m.fit_rms[1] < 0.01);
+    ENSURE(m.w[0].size() == 50 && m.w[1].size() == 50);
+    return 0;
+}
+
+// The model file reader accepts a valid file and rejects a wrong version and a short weight list.
+int test_model_file()
+{
+    const std::string path = "test_sim_model.cpgmodel";
+    {
+        std::ofstream f(path);
+        f << "libcpg-model 1\n# comment\nsource unit test\nlearner batch\nperiod_s 1.2\n"
+             "omega_demo 5.235987755982989\nalpha_z 25\nbeta_z 6.25\nkernel von_mises\n"
+             "n_basis 2\nh 5\njoint hip y_m 0.1 w 1 2 3 4\njoint knee y_m 0.4 w 5 6 7 8.5\nend\n";
+    }
+    const cpgsim::Model m = cpgsim::read_model(path);
+    ENSURE(m.n_basis == 2);
+    ENSURE_NEAR(m.y_m[1], 0.4, 1e-12);
+    ENSURE_NEAR(m.w[1][3], 8.5, 1e-12);
+    ENSURE(m.source == "unit test");
+    {
+        std::ofstream f(path);
+        f << "libcpg-model 2\nend\n";
+    }
+    bool threw = false;
+    try
+    {
+        (void)cpgsim::read_model(path);
+    }
+    catch (const std::runtime_error &)
+    {
+        threw = true;
+    }
+    ENSURE(threw);
+    {
+        std::ofstream f(path);
+        f << "libcpg-model 1\nperiod_s 1\nalpha_z 25\nbeta_z 6.25\nkernel von_mises\nn_basis 2\nh 5\n"
+             "joint hip y_m 0 w 1 2 3\njoint knee y_m 0 w 1 2 3 4\nend\n";
+    }
+    threw = false;
+    try
+    {
+        (void)cpgsim::read_model(path);
+    }
+    catch (const std::runtime_error &)
+    {
+        threw = true;
+    }
+    ENSURE(threw);
+    std::remove(path.c_str());
+    return 0;
+}
+} // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc < 2)
+    {
+        std::printf("usage: test_sim_model <project source dir>\n");
+        return 2;
+    }
+    g_root = argv[1];
+    struct
+    {
+        const char *name;
+        int (*fn)();
+    } tests[] = {
+        {"masses_table1", test_masses_table1},
+        {"knee_limit", test_knee_limit},
+        {"chatter_one_heel_strike", test_chatter_one_heel_strike},
+        {"motor_vs_torque", test_motor_vs_torque},
+        {"deterministic", test_deterministic},
+        {"learning", test_learning},
+        {"model_file", test_model_file},
+    };
+    for (const auto &t : tests)
+    {
+        int r = 1;
+        try
+        {
+            r = t.fn();
+        }
+        catch (const std::exception &e)
+        {
+            std::printf("  exception: %s\n", e.what());
+        }
+        std::printf("%s %s\n", r ? "FAIL" : "ok  ", t.name);
+        g_fail += r;
+    }
+    return g_fail ? 1 : 0;
+}

@@ -1,0 +1,188 @@
+"""Closed-loop walks of the Box2D biped (sim_box2d) from Python.
+
+The robot is the 5-link planar biped of Nakanishi et al. 2004 (Table I) walking
+on the libcpg controller tick at 1 kHz; see sim_box2d/include/cpg_sim.h. The
+log comes back as numpy arrays (one row per 1 ms tick), never through files.
+
+    >>> from cpg import sim
+    >>> w = sim.walk(duration=20.0, K=0.5, omega0=4.78)
+    >>> w.summary["omega_final"], w.log["hip_x"][-1]
+
+Angles in rad (robot convention: hip q = torso - thigh angle, knee q = flexion),
+torques in N m, times in s, frequencies in rad/s.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Dict, Optional, Union
+
+import numpy as np
+
+try:
+    from cpg._sim import ffi, lib
+except ImportError as exc:  # pragma: no cover - depends on the build
+    raise ImportError("cpg._sim is not built (needs libbox2d-dev; reinstall the package)") from exc
+
+__all__ = ["Sim", "SimError", "Walk", "walk", "LOG_COLUMNS", "default_demo"]
+
+LOG_COLUMNS = tuple(ffi.string(lib.cpg_sim_log_column(i)).decode() for i in range(lib.cpg_sim_log_cols()))
+
+_CHOICES = {
+    "torso": {"locked": 1, "free": 0},
+    "actuation": {"motor": lib.CPG_SIM_ACT_MOTOR, "torque": lib.CPG_SIM_ACT_TORQUE},
+}
+# Python keyword -> cpg_sim_config field, for the numeric options.
+_FIELDS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "tau_max",
+           "refractory_s", "startup_duration", "startup_knee_lift", "startup_timeout", "init_hip",
+           "init_knee", "init_noise", "foot_radius", "friction", "scale", "dt", "fall_hip_height",
+           "velocity_iterations", "position_iterations", "seed")
+
+
+class SimError(RuntimeError):
+    """The simulator could not be created or the controller failed."""
+
+    def __init__(self, code: int, message: str) -> None:
+        super().__init__(message)
+        self.code = code
+
+
+def default_demo() -> Path:
+    """The bundled human demonstration (data/gait, copied into the package)."""
+    from cpg.data import bundled_path
+    return bundled_path()
+
+
+@dataclass
+class Walk:
+    """Result of a walk: per-tick log columns, heel-strike events, summary."""
+
+    log: Dict[str, np.ndarray]
+    events: np.ndarray  #: (n, 4): time [s], leg (0 L, 1 R), step time [s], omega_hat after [rad/s]
+    summary: Dict[str, Any]
+
+
+class Sim:
+    """One simulator instance. Keyword options as `sim_box2d --help` (SI units):
+    omega0, K, adapt, r0, y_m_hip ('sym' or rad), y_m_knee, kp_hip, kp_knee, kd,
+    tau_max, torso ('locked'|'free'), actuation ('motor'|'torque'), seed, ...;
+    paper=True starts from Table II exactly instead of the walking defaults."""
+
+    def __init__(self, demo: Optional[Union[str, Path]] = None, model: Optional[Union[str, Path]] = None,
+                 paper: bool = False, log: bool = True, **options: Any) -> None:
+        cfg = ffi.new("cpg_sim_config *")
+        cfg[0] = lib.cpg_sim_paper_config() if paper else lib.cpg_sim_default_config()
+        cfg.log = 1 if log else 0
+        self._keep = []
+        for key, value in options.items():
+            if key == "adapt":
+                cfg.adapt = 1 if value else 0
+            elif key == "y_m_hip":
+                if isinstance(value, str):
+                    if value != "sym":
+                        raise ValueError("y_m_hip must be a number [rad] or 'sym'")
+                    cfg.y_m_hip_symmetric = 1
+                else:
+                    cfg.y_m_hip = float(value)
+                    cfg.y_m_hip_symmetric = 0
+            elif key in _CHOICES:
+                if value not in _CHOICES[key]:
+                    raise ValueError("%s must be one of %s" % (key, sorted(_CHOICES[key])))
+                setattr(cfg, "torso_locked" if key == "torso" else key, _CHOICES[key][value])
+            elif key in _FIELDS:
+                if key in ("seed", "velocity_iterations", "position_iterations"):
+                    if int(value) != value or value < 0:
+                        raise ValueError("%s must be a non-negative integer" % key)
+                    setattr(cfg, key, int(value))
+                else:
+                    v = float(value)
+                    if not np.isfinite(v):
+                        raise ValueError("%s must be finite" % key)
+                    setattr(cfg, key, v)
+            else:
+                raise TypeError("unknown option %r" % key)
+        if model is not None:
+            m = ffi.new("char[]", str(model).encode())
+            self._keep.append(m)
+            cfg.model_file = m
+        else:
+            d = ffi.new("char[]", str(demo if demo is not None else default_demo()).encode())
+            self._keep.append(d)
+            cfg.demo_csv = d
+        self._dt = float(cfg.dt)
+        out = ffi.new("cpg_sim **")
+        err = ffi.new("char[512]")
+        rc = lib.cpg_sim_create(cfg, out, err, 512)
+        if rc != lib.CPG_SIM_OK:
+            msg = ffi.string(err).decode(errors="replace")
+            if rc == lib.CPG_SIM_ERR_ARG:
+                raise ValueError(msg)
+            raise SimError(rc, msg)
+        self._sim = ffi.gc(out[0], lib.cpg_sim_destroy)
+
+    def run(self, seconds: float) -> bool:
+        """Advance by a duration [s]. Returns False once the robot has fallen."""
+        if not seconds >= 0.0:
+            raise ValueError("seconds must be >= 0")
+        rc = lib.cpg_sim_run(self._sim, float(seconds))
+        if rc == lib.CPG_SIM_ERR_CPG:
+            raise SimError(rc, "controller error: %s" % self.summary().get("cpg_error"))
+        return rc == lib.CPG_SIM_OK
+
+    def step(self, n: int = 1) -> bool:
+        """Advance n ticks of dt. Returns False once the robot has fallen."""
+        if int(n) != n or n < 0:
+            raise ValueError("n must be a non-negative integer")
+        rc = lib.cpg_sim_step(self._sim, int(n))
+        if rc == lib.CPG_SIM_ERR_CPG:
+            raise SimError(rc, "controller error")
+        return rc == lib.CPG_SIM_OK
+
+    def state(self) -> Dict[str, Any]:
+        s = ffi.new("cpg_sim_state *")
+        lib.cpg_sim_get_state(self._sim, s)
+        return {"t": s.t, "q": np.array(list(s.q)), "qd": np.array(list(s.qd)),
+                "torque": np.array(list(s.torque)), "hip_x": s.hip_x, "hip_y": s.hip_y,
+                "omega_hat": s.omega_hat, "contact": (bool(s.contact[0]), bool(s.contact[1])),
+                "steps": s.steps, "mode": s.mode, "fell": bool(s.fell)}
+
+    def log_array(self) -> np.ndarray:
+        """The log as a (rows, len(LOG_COLUMNS)) float64 array."""
+        rows = lib.cpg_sim_log_rows(self._sim)
+        buf = np.empty((rows, len(LOG_COLUMNS)), dtype=np.float64)
+        if rows:
+            lib.cpg_sim_log_copy(self._sim, 0, rows, ffi.cast("double *", ffi.from_buffer(buf)))
+        return buf
+
+    def log(self) -> Dict[str, np.ndarray]:
+        a = self.log_array()
+        return {name: a[:, i].copy() for i, name in enumerate(LOG_COLUMNS)}
+
+    def events(self) -> np.ndarray:
+        n = lib.cpg_sim_events(self._sim, ffi.NULL, 0)
+        buf = np.zeros((n, 4), dtype=np.float64)
+        if n:
+            lib.cpg_sim_events(self._sim, ffi.cast("double *", ffi.from_buffer(buf)), n)
+        return buf
+
+    def summary(self) -> Dict[str, Any]:
+        n = lib.cpg_sim_summary_json(self._sim, ffi.NULL, 0)
+        buf = ffi.new("char[]", n + 1)
+        lib.cpg_sim_summary_json(self._sim, buf, n + 1)
+        return json.loads(ffi.string(buf).decode())
+
+    def weights(self, joint: str) -> np.ndarray:
+        """Learned weights in use for 'hip' or 'knee' (2 n_basis) [rad]."""
+        t = {"hip": 0, "knee": 1}[joint]
+        n = lib.cpg_sim_model_weights(self._sim, t, ffi.NULL, 0)
+        buf = np.zeros(n, dtype=np.float64)
+        lib.cpg_sim_model_weights(self._sim, t, ffi.cast("double *", ffi.from_buffer(buf)), n)
+        return buf
+
+
+def walk(duration: float = 20.0, **options: Any) -> Walk:
+    """Stand still, start up and walk for `duration` [s] (stops early on a fall)."""
+    s = Sim(**options)
+    s.run(duration)
+    return Walk(log=s.log(), events=s.events(), summary=s.summary())
