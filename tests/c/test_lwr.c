@@ -60,7 +60,11 @@ static int test_lwr_defaults(void)
     CPG_ENSURE_NEAR(D(d.h), 2.5 * 25, 0.0); /* PAPER.md 1.10 */
     CPG_ENSURE_NEAR(D(d.psi_min), 1e-3, 2e-5);
     CPG_ENSURE_NEAR(D(d.lambda), 1.0, 0.0);
+#if defined(CPG_FIXED_POINT)
+    CPG_ENSURE_NEAR(D(d.p0), 100.0, 0.0); /* Q7.24 P_k range, lwr.h */
+#else
     CPG_ENSURE_NEAR(D(d.p0), 1e4, 0.0);
+#endif
     CPG_ENSURE(cpg_lwr_storage_len(25, true) == 7u * 25u);
     CPG_ENSURE(cpg_lwr_storage_len(25, false) == 4u * 25u);
     CPG_ENSURE(cpg_lwr_storage_len(25, true) == CPG_LWR_STORAGE_LEN(25, 1));
