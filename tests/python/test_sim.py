@@ -1,0 +1,106 @@
+"""Closed-loop walks of the Box2D biped through cpg.sim (short runs, < 10 s wall).
+
+Checks against independent expectations: the robot does not fall, the foot does
+not slip, eq (19) converges to a fixed point where each heel strike lands half an
+oscillator cycle (pi) after the previous reset (PAPER.md 1.7: the reset becomes a no-op), the fixed point
+does not depend on K, and the sim is deterministic.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sim = pytest.importorskip("cpg.sim", reason="cpg._sim not built (needs libbox2d-dev)")
+
+DEMO = Path(__file__).resolve().parents[2] / "data" / "gait" / "opensim_subject01_walk_right_cycle.csv"
+
+
+def _walk(duration: float, **kw):
+    return sim.walk(duration=duration, demo=DEMO, **kw)
+
+
+def test_walks_without_falling_or_slipping():
+    w = _walk(15.0)
+    s = w.summary
+    assert not s["fell"], s["fall_reason"]
+    assert s["duration_s"] == pytest.approx(15.0)
+    assert s["steps"] >= 30
+    assert s["distance_m"] > 2.0
+    # every heel strike alternates legs (the debounced network, not the raw contacts)
+    legs = w.events[:, 1]
+    assert np.all(legs[1:] != legs[:-1])
+    # "no foot slipping more than a few mm per step"
+    assert max(s["slip_per_step_m"][-10:]) < 0.01
+    # raw contacts chatter: more rising edges than heel strikes
+    rises = sum(int(np.sum(np.diff(w.log[c]) > 0.5)) for c in ("contact_l", "contact_r"))
+    assert rises >= len(w.events)
+
+
+def test_frequency_converges_and_strikes_land_half_a_cycle_after_reset():
+    w = _walk(20.0, omega0=4.78, K=0.5)
+    om = np.array(w.summary["omega_per_step"][-10:])
+    assert np.ptp(om) / om.mean() < 0.05
+    # at the fixed point omega_hat * T_step = pi: the striking leg, reset to pi at
+    # the previous strike, has advanced by pi to 2 pi = 0 (the reset is a no-op)
+    t = w.log["t"]
+    for t_hs, leg, t_step, _ in w.events[-6:]:
+        i = int(round(t_hs / 0.001)) - 1
+        phi = w.log["phi_l" if leg == 0 else "phi_r"][i]
+        dist = abs(math.remainder(phi, 2.0 * math.pi))
+        assert dist < 0.1 * math.pi, (t_hs, phi)
+        assert t[i + 1] == pytest.approx(t_hs)
+
+
+def test_fixed_point_does_not_depend_on_K():
+    finals = []
+    for K in (0.2, 0.8):
+        s = _walk(30.0, K=K, log=False).summary
+        assert not s["fell"]
+        finals.append(np.mean(s["omega_per_step"][-10:]))
+    assert finals[0] == pytest.approx(finals[1], rel=0.03)
+
+
+def test_fixed_omega_stays_fixed():
+    s = _walk(5.0, adapt=False, omega0=9.0, log=False).summary
+    assert all(w == pytest.approx(9.0, rel=1e-6) for w in s["omega_per_step"])
+
+
+def test_deterministic():
+    a = sim.Sim(demo=DEMO, seed=3)
+    b = sim.Sim(demo=DEMO, seed=3)
+    a.run(3.0)
+    b.run(3.0)
+    la, lb = a.log_array(), b.log_array()
+    assert la.shape == (3000, len(sim.LOG_COLUMNS))
+    assert np.array_equal(la, lb)
+    # a different seed perturbs the standing posture, so the log differs
+    c = sim.Sim(demo=DEMO, seed=4)
+    c.run(3.0)
+    assert not np.array_equal(la, c.log_array())
+
+
+def test_state_matches_log_and_units():
+    s = sim.Sim(demo=DEMO)
+    s.step(500)
+    st = s.state()
+    log = s.log()
+    assert st["t"] == pytest.approx(0.5)
+    assert np.allclose(np.diff(log["t"]), 0.001)
+    assert st["steps"] == s.summary()["steps"]
+    assert s.weights("hip").shape == (50,)
+
+
+def test_bad_options_raise():
+    with pytest.raises(TypeError):
+        sim.Sim(demo=DEMO, not_an_option=1)
+    with pytest.raises(ValueError):
+        sim.Sim(demo=DEMO, torso="loose")
+    with pytest.raises(ValueError):
+        sim.Sim(demo=DEMO, K=2.0)
+    with pytest.raises(sim.SimError):
+        sim.Sim(demo="/nonexistent/demo.csv")
+    with pytest.raises(sim.SimError):
+        sim.Sim(model="/nonexistent/model.cpgmodel")
