@@ -1,0 +1,101 @@
+"""cffi builder for the libcpg binding (API mode, out of line).
+
+The cdef is generated from the public umbrella header by the C preprocessor
+(``cc -E -P -DCPG_CFFI_CDEF``), never copied by hand, so the binding cannot
+drift from the headers. ``CPG_FIXED_POINT=1`` in the environment selects the
+Q16.16 build; the default is the float build.
+"""
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+from cffi import FFI
+
+HERE = Path(__file__).resolve().parent
+
+
+def _find_libcpg() -> Path:
+    """The libcpg directory: $CPG_LIBCPG_DIR, else ../libcpg next to python/."""
+    env = os.environ.get("CPG_LIBCPG_DIR")
+    candidates = [Path(env)] if env else []
+    candidates.append(HERE.parent / "libcpg")
+    for c in candidates:
+        if (c / "include" / "cpg" / "cpg.h").is_file():
+            return c.resolve()
+    raise RuntimeError(
+        "libcpg sources not found (looked in %s); build from a checkout of the "
+        "repository or set CPG_LIBCPG_DIR" % ", ".join(str(c) for c in candidates)
+    )
+
+
+LIBCPG = _find_libcpg()
+FIXED = os.environ.get("CPG_FIXED_POINT", "0").lower() not in ("", "0", "off", "false", "no")
+
+# Sources in the order of libcpg/CMakeLists.txt.
+_SOURCES = ["base.c", "scalar.c", "osc.c", "lwr.c", "dmp.c", "gait.c", "pd.c", "controller.c"]
+
+
+def _relative_sources() -> list[str]:
+    """Source paths relative to the current directory (setuptools rejects absolute ones)."""
+    return [os.path.relpath(LIBCPG / "src" / s) for s in _SOURCES]
+
+
+def _macros() -> list[tuple[str, str | None]]:
+    m: list[tuple[str, str | None]] = [("CPG_ENABLE_ASSERT", None), ("CPG_USER_ASSERT", None)]
+    if FIXED:
+        m.append(("CPG_FIXED_POINT", None))
+    return m
+
+
+def generate_cdef() -> str:
+    """Run the preprocessor on cpg/cpg.h and return declarations cffi can parse."""
+    cc = os.environ.get("CC", "cc").split()
+    if shutil.which(cc[0]) is None:
+        raise RuntimeError("C compiler %r not found (set CC)" % cc[0])
+    cmd = cc + ["-E", "-P", "-DCPG_CFFI_CDEF", "-I", str(LIBCPG / "include")]
+    if FIXED:
+        cmd.append("-DCPG_FIXED_POINT")
+    cmd.append(str(LIBCPG / "include" / "cpg" / "cpg.h"))
+    text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    # Drop anything cffi's parser rejects should it leak through: static inline
+    # function bodies (never expected under CPG_CFFI_CDEF) and extern "C".
+    text = re.sub(r"static\s+inline[^{;]*\{(?:[^{}]|\{[^{}]*\})*\}", "", text)
+    text = text.replace('extern "C"', "extern")
+    return text
+
+
+# The Python-side assert handler: libcpg calls cpg_assert_failed on a failed
+# CPG_ASSERT; under CPG_USER_ASSERT we forward it to Python and return, so the
+# check that follows the assert returns its error status.
+_EXTRA_CDEF = """
+extern "Python" void cpg_py_assert_failed(const char *cond, const char *file, int line);
+"""
+
+_SOURCE = r"""
+#include "cpg/cpg.h"
+static void cpg_py_assert_failed(const char *cond, const char *file, int line);
+void cpg_assert_failed(const char *cond, const char *file, int line)
+{
+    cpg_py_assert_failed(cond, file, line);
+}
+"""
+
+ffibuilder = FFI()
+ffibuilder.cdef(generate_cdef())
+ffibuilder.cdef(_EXTRA_CDEF)
+ffibuilder.set_source(
+    "cpg._cpg",
+    _SOURCE,
+    sources=_relative_sources(),
+    include_dirs=[os.path.relpath(LIBCPG / "include")],
+    define_macros=_macros(),
+    extra_compile_args=["-std=c99", "-O2", "-ffp-contract=off"],
+    libraries=[] if FIXED else ["m"],
+)
+
+if __name__ == "__main__":
+    ffibuilder.compile(verbose=True)
