@@ -1,0 +1,69 @@
+# Firmware stub: cross builds only (cmake/arm-none-eabi.cmake). One replay
+# image per configuration; each prints its torques and its instruction counts.
+#   float build (CPG_FIXED_POINT OFF): board mps2-an386 (Cortex-M4F)
+#   fixed build (CPG_FIXED_POINT ON):  board microbit (Cortex-M0, stand-in for M0+)
+if(CPG_FIXED_POINT)
+  set(_fw_board_default microbit)
+else()
+  set(_fw_board_default mps2-an386)
+endif()
+set(CPG_FW_BOARD ${_fw_board_default} CACHE STRING "QEMU machine: mps2-an386 or microbit")
+if(CPG_FW_BOARD STREQUAL "mps2-an386")
+  set(_fw_ld ${CMAKE_CURRENT_SOURCE_DIR}/mps2/mps2_an386.ld)
+  set(_fw_sysclk 25000000u)
+elseif(CPG_FW_BOARD STREQUAL "microbit")
+  set(_fw_ld ${CMAKE_CURRENT_SOURCE_DIR}/mps2/microbit.ld)
+  set(_fw_sysclk 16000000u)
+else()
+  message(FATAL_ERROR "CPG_FW_BOARD must be mps2-an386 or microbit")
+endif()
+
+# memset/memcpy and the start-up loops must not be turned into calls to memset/memcpy
+set_source_files_properties(mps2/libc_min.c mps2/startup.c PROPERTIES
+  COMPILE_OPTIONS -fno-tree-loop-distribute-patterns)
+
+# per-function stack usage of the library (.su files next to the objects)
+target_compile_options(cpg PRIVATE -fstack-usage)
+
+function(cpg_fw_image name n_basis learn)
+  add_executable(${name} main.c hal_replay.c mps2/startup.c)
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+    C_EXTENSIONS OFF SUFFIX .elf)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  target_compile_definitions(${name} PRIVATE FW_N_BASIS=${n_basis} FW_LEARN=${learn}
+    FW_SYSCLK_HZ=${_fw_sysclk})
+  target_compile_options(${name} PRIVATE ${CPG_WARNING_FLAGS} -ffp-contract=off -fstack-usage)
+  target_link_options(${name} PRIVATE -T${_fw_ld} -nostartfiles
+    -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
+  if(CPG_FIXED_POINT)
+    # no libc, no libm, no soft-float library: libgcc only (64-bit multiply/divide)
+    target_sources(${name} PRIVATE mps2/libc_min.c)
+    target_link_options(${name} PRIVATE -nostdlib)
+    target_link_libraries(${name} PRIVATE cpg::cpg gcc)
+  else()
+    target_link_libraries(${name} PRIVATE cpg::cpg m)
+  endif()
+  add_custom_command(TARGET ${name} POST_BUILD COMMAND ${CMAKE_SIZE} $<TARGET_FILE:${name}>)
+endfunction()
+
+cpg_fw_image(cpg_fw 25 0)
+cpg_fw_image(cpg_fw_n25_learn 25 1)
+cpg_fw_image(cpg_fw_n50 50 0)
+cpg_fw_image(cpg_fw_n50_learn 50 1)
+
+# per-primitive costs (bench_firmware.sh)
+add_executable(cpg_fw_ops ops_bench.c hal_replay.c mps2/startup.c)
+set_target_properties(cpg_fw_ops PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+  C_EXTENSIONS OFF SUFFIX .elf)
+target_include_directories(cpg_fw_ops PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+target_compile_options(cpg_fw_ops PRIVATE ${CPG_WARNING_FLAGS} -ffp-contract=off)
+target_link_options(cpg_fw_ops PRIVATE -T${_fw_ld} -nostartfiles)
+if(CPG_FIXED_POINT)
+  target_sources(cpg_fw_ops PRIVATE mps2/libc_min.c)
+  target_link_options(cpg_fw_ops PRIVATE -nostdlib)
+  target_link_libraries(cpg_fw_ops PRIVATE cpg::cpg gcc)
+else()
+  target_link_libraries(cpg_fw_ops PRIVATE cpg::cpg m)
+endif()

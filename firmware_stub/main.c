@@ -1,0 +1,190 @@
+/* Firmware stub: libcpg's controller at 1 kHz on a Cortex-M.
+ *
+ * SysTick interrupts every 1 ms; the handler reads the encoders and foot
+ * switches through the HAL, runs cpg_controller_tick, and writes the torques.
+ * Any sensor out of range or controller error takes the safe-stop path
+ * (torques zero, drivers off, latched). The learned model is compiled in
+ * (data/fw_model.h, generated from the bundled human gait cycle).
+ *
+ * Measurement (QEMU, run with -icount shift=0: one instruction per ns): the
+ * SysTick down-counter is read around cpg_controller_tick; a calibration loop
+ * of known length converts counts to instructions. The figures are
+ * instructions, not cycles (QEMU does not model pipeline timing or wait states).
+ *
+ * Build options (CMake sets them): FW_N_BASIS (25), FW_LEARN (0: runtime only,
+ * 1: on-line RLS learning every tick), FW_SYSCLK_HZ (SysTick clock of the board).
+ * With FW_HOST the same loop runs on the host without SysTick, for comparisons. */
+#include "hal.h"
+
+#include "cpg/cpg.h"
+#include "fw_model.h"
+
+#include <stdint.h>
+
+/* 2 instructions per iteration; ARMv6-M gcc emits divided syntax (sub sets flags) */
+#if defined(__ARM_ARCH_6M__)
+#define FW_LOOP_ASM "1: sub %0, #1\n\tbne 1b"
+#else
+#define FW_LOOP_ASM "1: subs %0, %0, #1\n\tbne 1b"
+#endif
+
+#ifndef FW_N_BASIS
+#define FW_N_BASIS 25
+#endif
+#ifndef FW_LEARN
+#define FW_LEARN 0
+#endif
+#ifndef FW_SYSCLK_HZ
+#define FW_SYSCLK_HZ 25000000u
+#endif
+#define FW_TICK_HZ 1000u
+
+#define FW_CAT2(a, b) a##b
+#define FW_CAT(a, b) FW_CAT2(a, b)
+#define FW_W_HIP FW_CAT(fw_model_hip_w, FW_N_BASIS)
+#define FW_W_KNEE FW_CAT(fw_model_knee_w, FW_N_BASIS)
+
+static cpg_controller fw_ctl;
+static cpg_scalar fw_storage[CPG_CONTROLLER_STORAGE_LEN(FW_N_BASIS, FW_LEARN)];
+static cpg_scalar fw_weights[CPG_TYPE_COUNT][2 * FW_N_BASIS];
+static volatile bool fw_done;
+
+/* per-tick measurement, SysTick counts */
+static uint32_t fw_ticks, fw_count_max;
+static uint64_t fw_count_sum;
+
+#if !defined(FW_HOST)
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+static uint32_t fw_now(void)
+{
+    return SYST_CVR;
+}
+/* Counts from c0 to c1 of the down-counter, across at most one reload. */
+static uint32_t fw_elapsed(uint32_t c0, uint32_t c1)
+{
+    return c0 >= c1 ? c0 - c1 : c0 + (SYST_RVR + 1u) - c1;
+}
+#else
+static uint32_t fw_now(void)
+{
+    return 0u;
+}
+static uint32_t fw_elapsed(uint32_t c0, uint32_t c1)
+{
+    return c0 - c1;
+}
+#endif
+
+static int fw_init(void)
+{
+    cpg_controller_def def = cpg_controller_default_def();
+    def.lwr.n_basis = FW_N_BASIS;
+    def.lwr.h = cpg_mul(CPG_S(2.5), cpg_from_int(FW_N_BASIS)); /* PAPER.md 1.3 */
+    def.lwr.learn = FW_LEARN != 0;
+    for (int k = 0; k < 2 * FW_N_BASIS; ++k)
+    {
+        fw_weights[CPG_TYPE_HIP][k] = cpg_from_float(FW_W_HIP[k]);
+        fw_weights[CPG_TYPE_KNEE][k] = cpg_from_float(FW_W_KNEE[k]);
+    }
+    def.weights[CPG_TYPE_HIP] = fw_weights[CPG_TYPE_HIP];
+    def.weights[CPG_TYPE_KNEE] = fw_weights[CPG_TYPE_KNEE];
+    return (int)cpg_controller_init(&fw_ctl, &def, fw_storage,
+                                    sizeof fw_storage / sizeof fw_storage[0]);
+}
+
+/* The body of the 1 kHz interrupt. */
+static void fw_tick(void)
+{
+    if (fw_done)
+        return;
+    cpg_sensors in;
+    const hal_status se = hal_read_encoders(in.q, in.qd);
+    const hal_status sc = hal_read_foot_switches(in.contact);
+    if (se == HAL_END || sc == HAL_END)
+    {
+        fw_done = true;
+        return;
+    }
+    if (se != HAL_OK || sc != HAL_OK)
+    {
+        hal_safe_stop(HAL_STOP_SENSOR);
+        fw_done = true;
+        return;
+    }
+    cpg_output out;
+    const uint32_t c0 = fw_now();
+    const cpg_status s = cpg_controller_tick(&fw_ctl, &in, CPG_S(0.001), &out);
+    const uint32_t c1 = fw_now();
+    if (s != CPG_OK)
+    {
+        hal_safe_stop(HAL_STOP_CONTROLLER);
+        fw_done = true;
+        return;
+    }
+    hal_write_torques(out.torque);
+    const uint32_t counts = fw_elapsed(c0, c1); /* a tick is far below one period */
+    ++fw_ticks;
+    fw_count_sum += counts;
+    if (counts > fw_count_max)
+        fw_count_max = counts;
+}
+
+#if !defined(FW_HOST)
+void SysTick_Handler(void);
+void SysTick_Handler(void)
+{
+    fw_tick();
+}
+
+/* SysTick counts taken by a loop of 2 * n instructions (subs + bne). */
+static uint32_t fw_calibrate(uint32_t n)
+{
+    const uint32_t c0 = fw_now();
+    __asm__ volatile(FW_LOOP_ASM : "+l"(n) : : "cc");
+    return fw_elapsed(c0, fw_now());
+}
+#endif
+
+int main(void)
+{
+    hal_init();
+    const int st = fw_init();
+    uint32_t info[4] = {FW_N_BASIS, FW_LEARN, (uint32_t)cpg_is_fixed_point(),
+                        (uint32_t)sizeof(cpg_controller) + (uint32_t)sizeof fw_storage};
+    hal_log_values("MODEL n_basis learn fixed ram_bytes", info, 4);
+    if (st != 0)
+    {
+        hal_log("INIT_FAILED");
+        hal_exit(1);
+    }
+#if defined(FW_HOST)
+    while (!fw_done)
+        fw_tick();
+#else
+    SYST_RVR = FW_SYSCLK_HZ / FW_TICK_HZ - 1u;
+    SYST_CVR = 0u;
+    SYST_CSR = 5u; /* processor clock, no interrupt yet: calibrate first */
+    while (SYST_CVR == 0u)
+        ; /* first reload */
+    const uint32_t empty = fw_calibrate(1u);
+    const uint32_t loop = fw_calibrate(20000u);
+    SYST_CVR = 0u;
+    SYST_CSR = 7u; /* processor clock, interrupt, enable */
+    while (!fw_done)
+        __asm__ volatile("wfi");
+    SYST_CSR = 0u;
+    /* instructions = counts * 40000 / (loop - empty) (the loop is 40000 instructions) */
+    const uint32_t per = loop - empty;
+    const uint64_t mean_x10 =
+        fw_ticks ? (fw_count_sum * 400000u) / ((uint64_t)per * fw_ticks) : 0u;
+    uint32_t stats[6] = {fw_ticks, (uint32_t)(mean_x10 / 10u),
+                         (uint32_t)(((uint64_t)fw_count_max * 40000u + per - 1u) / per),
+                         (uint32_t)(40000u / per), per, empty};
+    hal_log_values("STATS ticks insn_mean insn_max insn_per_count loop_counts empty_counts",
+                   stats, 6);
+#endif
+    hal_exit(0);
+    return 0;
+}
