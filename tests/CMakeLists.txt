@@ -65,12 +65,16 @@ cpg_add_test_variant(controller c/test_controller.c)
 
 # no_alloc: the shipped libcpg.a must not import allocation, stdio or exit.
 # no_alloc.selftest runs the same script on a probe library that does, and
-# must fail, so a broken nm invocation cannot make the check pass vacuously.
+# passes only if the script names malloc, free and printf, so a broken nm
+# invocation or script cannot make the check pass vacuously.
 if(CMAKE_NM)
   add_test(NAME no_alloc COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:cpg>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/no_alloc.cmake)
   add_library(cpg_no_alloc_probe STATIC no_alloc_probe.c)
   add_test(NAME no_alloc.selftest COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
     -DLIB=$<TARGET_FILE:cpg_no_alloc_probe> -P ${CMAKE_CURRENT_SOURCE_DIR}/no_alloc.cmake)
-  set_tests_properties(no_alloc.selftest PROPERTIES WILL_FAIL TRUE)
+  set_tests_properties(no_alloc.selftest PROPERTIES PASS_REGULAR_EXPRESSION
+    "FORBIDDEN free.*FORBIDDEN malloc.*FORBIDDEN printf")
+  set_tests_properties(no_alloc PROPERTIES PASS_REGULAR_EXPRESSION "no_alloc: [1-9][0-9]* objects"
+    FAIL_REGULAR_EXPRESSION "forbidden|Warning|failed")
 endif()

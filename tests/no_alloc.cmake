@@ -1,4 +1,5 @@
 # cmake -DNM=<nm> -DLIB=<libcpg.a> -P no_alloc.cmake
+cmake_policy(SET CMP0057 NEW) # if(IN_LIST)
 # Fails if any object of LIB imports (undefined symbol) an allocator, stdio,
 # or a process-exit function. memset/memcpy and libm are allowed.
 if(NOT NM OR NOT LIB)
@@ -32,6 +33,10 @@ foreach(line IN LISTS lines)
 endforeach()
 if(found)
   list(REMOVE_DUPLICATES found)
-  message(FATAL_ERROR "${LIB} imports forbidden symbols: ${found}")
+  list(SORT found)
+  foreach(sym IN LISTS found)
+    message("no_alloc: FORBIDDEN ${sym}")
+  endforeach()
+  message(FATAL_ERROR "${LIB} imports forbidden symbols")
 endif()
 message(STATUS "no_alloc: ${n_objects} objects of ${LIB} import no allocator, stdio or exit")

@@ -1,13 +1,18 @@
-/* Negative control for the no_alloc check: imports malloc, free and printf. */
+/* Negative control for the no_alloc check: imports malloc, free and printf
+ * (the allocation escapes, so the compiler cannot elide it). */
 #include <stdio.h>
 #include <stdlib.h>
 
-int cpg_no_alloc_probe(int n);
+void *cpg_no_alloc_probe(size_t n);
+void cpg_no_alloc_probe_free(void *p);
 
-int cpg_no_alloc_probe(int n)
+void *cpg_no_alloc_probe(size_t n)
 {
-    char *p = malloc((size_t)n + 1u);
-    int r = printf("%d\n", n);
+    printf("%zu\n", n);
+    return malloc(n);
+}
+
+void cpg_no_alloc_probe_free(void *p)
+{
     free(p);
-    return r;
 }

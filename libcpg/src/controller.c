@@ -54,8 +54,10 @@ cpg_controller_def cpg_controller_default_def(void)
 }
 
 /* Run the DMP of one joint type over whole periods on a fixed phase grid and
- * record (y, z) at phase 0 and pi. The limit cycle does not depend on omega. */
-static cpg_status controller_find_cycle(cpg_controller *ctl, int type)
+ * record (y, z) at phase 0 and pi. The limit cycle does not depend on omega.
+ * Results go to cy/cz only on success. */
+static cpg_status controller_find_cycle(const cpg_controller *ctl, int type, const cpg_lwr *lwr,
+                                        cpg_scalar cy[2], cpg_scalar cz[2])
 {
     cpg_dmp dmp;
     cpg_osc osc;
@@ -68,15 +70,16 @@ static cpg_status controller_find_cycle(cpg_controller *ctl, int type)
     {
         cpg_dmp_def dd = ctl->def.dmp[type];
         dd.y0 = dd.y_m;
-        s = cpg_dmp_init(&dmp, &dd, &ctl->lwr[type]);
+        s = cpg_dmp_init(&dmp, &dd, lwr);
     }
+    cpg_scalar y_pi = CPG_S(0.0), z_pi = CPG_S(0.0);
     const cpg_scalar dphi = cpg_div(CPG_TWO_PI, cpg_from_int(CYCLE_STEPS));
     for (int i = 0; i < CYCLE_PERIODS * CYCLE_STEPS && s == CPG_OK; ++i)
     {
         if (i == (CYCLE_PERIODS - 1) * CYCLE_STEPS + CYCLE_STEPS / 2)
         {
-            ctl->cycle_y[type][1] = dmp.y;
-            ctl->cycle_z[type][1] = dmp.z;
+            y_pi = dmp.y;
+            z_pi = dmp.z;
         }
         /* exact phase on the grid, so period ends land on phase 0 */
         osc.phi = cpg_mul(cpg_from_int(i % CYCLE_STEPS), dphi);
@@ -84,8 +87,10 @@ static cpg_status controller_find_cycle(cpg_controller *ctl, int type)
     }
     if (s == CPG_OK)
     {
-        ctl->cycle_y[type][0] = dmp.y;
-        ctl->cycle_z[type][0] = dmp.z;
+        cy[0] = dmp.y;
+        cz[0] = dmp.z;
+        cy[1] = y_pi;
+        cz[1] = z_pi;
     }
     return s;
 }
@@ -131,14 +136,16 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
         s = cpg_pd_init(&c.pd[t], &def->pd[t]);
     for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
     {
-        cpg_dmp probe;
+        cpg_dmp probe; /* validates the DMP def before the storage is written */
+        s = cpg_dmp_init(&probe, &def->dmp[t], &c.lwr[t]);
+    }
+    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
+    {
         s = cpg_lwr_init(&c.lwr[t], &def->lwr, storage + (size_t)t * per, per);
-        if (s == CPG_OK)
-            s = cpg_dmp_init(&probe, &def->dmp[t], &c.lwr[t]);
         if (s == CPG_OK && def->weights[t] != NULL)
             s = cpg_lwr_set_weights(&c.lwr[t], def->weights[t], n_w);
         if (s == CPG_OK)
-            s = controller_find_cycle(&c, t);
+            s = controller_find_cycle(&c, t, &c.lwr[t], c.cycle_y[t], c.cycle_z[t]);
     }
     if (s != CPG_OK)
         return s;
@@ -322,9 +329,27 @@ cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_s
     CPG_CHECK(ctl != NULL && w != NULL, CPG_ERR_ARG);
     if (type != CPG_TYPE_HIP && type != CPG_TYPE_KNEE)
         return CPG_ERR_ARG;
-    cpg_status s = cpg_lwr_set_weights(&ctl->lwr[type], w, n);
+    const size_t len = 2u * (size_t)ctl->lwr[type].n_basis;
+    if (n < len)
+        return CPG_ERR_STORAGE;
+    if (!cpg_all_finite(w, (int)len))
+        return CPG_ERR_NUMERIC;
+    /* Pre-run the limit cycle on a view of the new weights (only read through
+     * the const regressor), so a failure leaves weights and cycle unchanged. */
+    cpg_lwr view = ctl->lwr[type];
+    view.w = (cpg_scalar *)(uintptr_t)w;
+    cpg_scalar cy[2], cz[2];
+    cpg_status s = controller_find_cycle(ctl, type, &view, cy, cz);
     if (s == CPG_OK)
-        s = controller_find_cycle(ctl, type);
+        s = cpg_lwr_set_weights(&ctl->lwr[type], w, n);
+    if (s == CPG_OK)
+    {
+        for (int i = 0; i < 2; ++i)
+        {
+            ctl->cycle_y[type][i] = cy[i];
+            ctl->cycle_z[type][i] = cz[i];
+        }
+    }
     return s;
 }
 

@@ -1,1 +1,620 @@
-int main(void) { return 1; }
+/* Tests of the controller tick (controller.h): walking output against the
+ * learned pattern (sign convention, offset, amplitude), the PD torques, the
+ * start-up mode, sensor validation with the state unchanged, the fault mode,
+ * on-line learning, and determinism. Weights come from a batch fit of the
+ * synthetic gait demo (cpg_demo.h). */
+#include "cpg_demo.h"
+#include "cpg_test.h"
+
+#define NB 25
+#define DT 0.001
+#define T_TICKS 387 /* synthetic step time 0.387 s (paper's converged step) */
+
+/* TOL_QD: PD torque against the hand computation, as in test_pd.c. */
+#if defined(CPG_FIXED_POINT)
+#define TOL_TAU 2e-4
+#else
+#define TOL_TAU 2e-6
+#endif
+
+static cpg_scalar storage[CPG_CONTROLLER_STORAGE_LEN(NB, 1)];
+static cpg_scalar w_fit[CPG_TYPE_COUNT][2 * NB];
+static cpg_scalar lwr_storage[CPG_LWR_STORAGE_LEN(NB, 1)];
+
+/* Batch-fit the hip and knee demos (human convention, r = 1, y_m = mean). */
+static int fit_weights(void)
+{
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        cpg_lwr lwr;
+        cpg_lwr_def ld = cpg_lwr_default_def();
+        CPG_ENSURE_OK(cpg_lwr_init(&lwr, &ld, lwr_storage, CPG_LWR_STORAGE_LEN(NB, 1)));
+        cpg_scalar z0;
+        CPG_ENSURE_OK(cpg_demo_teach(&lwr, cpg_dmp_default_def(), t, 0, &z0));
+        CPG_ENSURE_OK(cpg_lwr_get_weights(&lwr, w_fit[t], 2 * NB));
+    }
+    return 0;
+}
+
+static cpg_controller_def walk_def(bool learn)
+{
+    cpg_controller_def d = cpg_controller_default_def();
+    d.weights[CPG_TYPE_HIP] = w_fit[CPG_TYPE_HIP];
+    d.weights[CPG_TYPE_KNEE] = w_fit[CPG_TYPE_KNEE];
+    d.startup_duration = S(0.0);
+    d.lwr.learn = learn;
+    d.gait.omega0 = S(3.141592653589793 / (T_TICKS * DT));
+    return d;
+}
+
+static int type_of(int j)
+{
+    return (j == CPG_JOINT_L_HIP || j == CPG_JOINT_R_HIP) ? CPG_TYPE_HIP : CPG_TYPE_KNEE;
+}
+
+/* Contacts of synthetic walking: left strikes at tick 0, right at T, ...; the
+ * trailing foot lifts at 30 % of the step. */
+static void contacts(long tick, bool *c)
+{
+    const long step = tick / T_TICKS, k = tick % T_TICKS;
+    const int strike = (int)(step % 2);
+    c[strike] = true;
+    c[1 - strike] = step > 0 && k < (3 * T_TICKS) / 10;
+}
+
+static int test_controller_defaults(void)
+{
+    cpg_controller_def d = cpg_controller_default_def();
+    CPG_ENSURE(d.lwr.n_basis == 25 && !d.lwr.learn);
+    CPG_ENSURE(d.weights[0] == NULL && d.weights[1] == NULL);
+    CPG_ENSURE_NEAR(D(d.dmp[CPG_TYPE_HIP].y_m), 0.0, 0.0); /* Table II */
+    CPG_ENSURE_NEAR(D(d.dmp[CPG_TYPE_KNEE].y_m), 0.35, 2e-5);
+    CPG_ENSURE_NEAR(D(d.gait.r0), 0.7, 2e-5);
+    CPG_ENSURE(d.sign[CPG_TYPE_HIP] == S(-1.0) && d.sign[CPG_TYPE_KNEE] == S(1.0)); /* fn 3 */
+    CPG_ENSURE_NEAR(D(d.pd[CPG_TYPE_HIP].kp), 8.0, 0.0);
+    CPG_ENSURE_NEAR(D(d.pd[CPG_TYPE_KNEE].kp), 6.0, 0.0);
+    CPG_ENSURE_NEAR(D(d.pd[CPG_TYPE_KNEE].kd), 0.05, 2e-5);
+    CPG_ENSURE_NEAR(D(d.startup_duration), 0.5, 0.0);
+    CPG_ENSURE(d.startup_leg == CPG_LEG_LEFT);
+    CPG_ENSURE(cpg_controller_storage_len(25, true) == 2u * cpg_lwr_storage_len(25, true));
+    CPG_ENSURE(cpg_controller_storage_len(25, false) == CPG_CONTROLLER_STORAGE_LEN(25, 0));
+    CPG_ENSURE(cpg_controller_storage_len(1, false) == 0);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, CPG_CONTROLLER_STORAGE_LEN(25, 0)));
+    CPG_ENSURE(ctl.mode == CPG_MODE_STARTUP);
+    return 0;
+}
+
+/* Walk mode with synthetic contacts at the controller's own frequency:
+ * q_des = sign * y and qd_des = sign * ydot of each joint's DMP, exactly; the
+ * torque is the PD law of Table II on those; and after two steps q_des
+ * follows the learned pattern scaled per PAPER.md 1.3:
+ *   knee  0.35 + 0.7 (demo(phi) - mean),  hip  -(0.0 + 0.7 (demo(phi) - mean)).
+ * Tolerance 6 mrad: 0.7 times the reproduction error (< 3 mrad max, see
+ * test_dmp) plus the Euler difference between the teaching phase step
+ * (5.4 mrad) and this one (8.1 mrad), bounded by 2 mrad in test_dmp's time
+ * scaling check, plus up to half a phase step of the phase at which the DMP
+ * output is sampled (0.7 * |dy/dphi| * 4 mrad < 2 mrad). */
+static int test_controller_walk_follows_pattern(void)
+{
+    cpg_controller_def d = walk_def(false);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE(ctl.mode == CPG_MODE_WALK);
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output out;
+    double max_dev[CPG_TYPE_COUNT] = {0.0, 0.0};
+    int strikes = 0;
+    for (long i = 0; i < 6 * T_TICKS; ++i)
+    {
+        contacts(i, in.contact);
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        {
+            in.q[j] = S(0.1 * sin(0.01 * (double)i + j));
+            in.qd[j] = S(0.5 * cos(0.02 * (double)i - j));
+        }
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+        CPG_ENSURE(out.mode == CPG_MODE_WALK);
+        if (out.heel_strike != CPG_LEG_NONE)
+        {
+            CPG_ENSURE(out.heel_strike == strikes % 2);
+            ++strikes;
+        }
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        {
+            const int t = type_of(j);
+            const double sign = D(d.sign[t]);
+            CPG_ENSURE(out.q_des[j] == cpg_mul(d.sign[t], ctl.dmp[j].y));
+            CPG_ENSURE(out.qd_des[j] == cpg_mul(d.sign[t], ctl.dmp[j].ydot));
+            CPG_ENSURE(out.phi[j] == ctl.gait.osc[j].phi);
+            const double kp = D(d.pd[t].kp), kd = D(d.pd[t].kd), lim = D(d.pd[t].tau_max);
+            double u = kp * (D(out.q_des[j]) - D(in.q[j])) + kd * (D(out.qd_des[j]) - D(in.qd[j]));
+            u = fmax(-lim, fmin(lim, u));
+            CPG_ENSURE_NEAR(D(out.torque[j]), u, TOL_TAU);
+            if (i >= 2 * T_TICKS)
+            {
+                /* the DMP stepped with the phase after this tick's oscillator step,
+                 * so its output belongs to one phase step later */
+                const double phi = D(out.phi[j]) + D(out.omega_hat) * DT;
+                const double y_m = D(d.dmp[t].y_m), r0 = D(d.gait.r0);
+                const double expect =
+                    sign * (y_m + r0 * (cpg_demo_value(t, phi) - cpg_demo_mean(t)));
+                max_dev[t] = fmax(max_dev[t], fabs(D(out.q_des[j]) - expect));
+            }
+        }
+        CPG_ENSURE(out.omega_hat == ctl.gait.omega_hat && out.steps == ctl.gait.steps);
+    }
+    printf("     max |q_des - pattern|: hip %.3g, knee %.3g rad; %d strikes\n", max_dev[0],
+           max_dev[1], strikes);
+    CPG_ENSURE(strikes == 6);
+    CPG_ENSURE(max_dev[CPG_TYPE_HIP] < 6e-3 && max_dev[CPG_TYPE_KNEE] < 6e-3);
+    /* the step time matched omega0 = pi/T: omega_hat stayed put */
+    CPG_ENSURE_NEAR(D(out.omega_hat), D(d.gait.omega0), 1e-3);
+    return 0;
+}
+
+/* Start-up: a minimum-jerk move from the first measured posture to the
+ * heel-strike posture; the CPG takes over (WALK, heel strike of the leading
+ * leg) at the leading foot's touchdown after it has been lifted, or at
+ * startup_duration + startup_timeout if it never lifts. */
+static int test_controller_startup(void)
+{
+    cpg_controller_def d = walk_def(false);
+    d.startup_duration = S(0.5);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE(ctl.mode == CPG_MODE_STARTUP);
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    const double q0[CPG_JOINT_COUNT] = {0.05, 0.1, -0.05, 0.2};
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        in.q[j] = S(q0[j]);
+    cpg_output out;
+    int switched = -1;
+    for (int i = 0; i < 600 && switched < 0; ++i)
+    {
+        in.contact[CPG_LEG_LEFT] = !(i >= 100 && i < 300); /* lift at 0.1 s, down at 0.3 s */
+        in.contact[CPG_LEG_RIGHT] = true;
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+        if (i == 0)
+            for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+            {
+                CPG_ENSURE_NEAR(D(out.q_des[j]), q0[j], 1e-6); /* starts where it stands */
+                /* minimum jerk starts at rest; the leading knee's lift bump
+                 * lift sin(pi s) starts with velocity lift pi / T */
+                const double v0 = j == CPG_JOINT_L_KNEE ? 0.4 * 3.141592653589793 / 0.5 : 0.0;
+                CPG_ENSURE_NEAR(D(out.qd_des[j]), v0, 1e-5);
+            }
+        if (out.mode == CPG_MODE_WALK)
+        {
+            switched = i;
+            CPG_ENSURE(out.heel_strike == CPG_LEG_LEFT && out.steps == 1);
+            CPG_ENSURE(ctl.gait.stance_leg == CPG_LEG_LEFT);
+            /* reset to 0 / pi, then advanced by this tick */
+            const double step = D(out.omega_hat) * DT;
+            CPG_ENSURE_NEAR(D(out.phi[CPG_JOINT_L_HIP]), step, 1e-5);
+            CPG_ENSURE_NEAR(D(out.phi[CPG_JOINT_R_KNEE]), 3.141592653589793 + step, 1e-5);
+        }
+        else
+        {
+            CPG_ENSURE(out.mode == CPG_MODE_STARTUP && out.heel_strike == CPG_LEG_NONE);
+            CPG_ENSURE(out.steps == 0);
+        }
+    }
+    CPG_ENSURE(switched == 300);
+
+    /* timeout: the leading foot never lifts; the move ends at 0.5 s on the
+     * heel-strike posture, the CPG starts at 0.5 + 0.5 s */
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    in.contact[0] = in.contact[1] = true;
+    switched = -1;
+    for (int i = 0; i < 1200 && switched < 0; ++i)
+    {
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+        if (out.mode == CPG_MODE_WALK)
+            switched = i;
+        else if (i >= 502) /* the move has ended (time accumulates in float: skip the boundary tick) */
+            for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+            {
+                const int t = type_of(j);
+                const int ph = j < CPG_JOINT_R_HIP ? 0 : 1; /* left leads: left at phase 0 */
+                CPG_ENSURE_NEAR(D(out.q_des[j]), D(cpg_mul(d.sign[t], ctl.cycle_y[t][ph])), 1e-5);
+                CPG_ENSURE_NEAR(D(out.qd_des[j]), 0.0, 1e-5);
+            }
+    }
+    CPG_ENSURE(switched >= 999 && switched <= 1001);
+    return 0;
+}
+
+/* Sensor validation: NaN/inf, angles beyond q_limit, bad dt, NULL: an error
+ * status, zero torques, and the controller (and its storage) unchanged. */
+static unsigned char snap[sizeof(cpg_controller) + sizeof storage];
+static void take(const cpg_controller *c)
+{
+    memcpy(snap, c, sizeof *c);
+    memcpy(snap + sizeof *c, storage, sizeof storage);
+}
+static int same(const cpg_controller *c)
+{
+    return memcmp(snap, c, sizeof *c) == 0 && memcmp(snap + sizeof *c, storage, sizeof storage) == 0;
+}
+#define ENSURE_CTL_UNCHANGED(call, st)                                                             \
+    do                                                                                             \
+    {                                                                                              \
+        take(&ctl);                                                                                \
+        CPG_ENSURE_STATUS(call, st);                                                               \
+        CPG_ENSURE(same(&ctl));                                                                    \
+    } while (0)
+
+static int zero_torques(const cpg_output *out)
+{
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        if (out->torque[j] != S(0.0))
+            return 0;
+    return 1;
+}
+
+static int test_controller_bad_sensors(void)
+{
+    cpg_controller_def d = walk_def(true);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output out;
+    for (long i = 0; i < 500; ++i)
+    {
+        contacts(i, in.contact);
+        in.q[1] = S(0.3);
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+    }
+    CPG_ENSURE(!zero_torques(&out));
+    const cpg_sensors good = in;
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        in = good;
+        in.q[j] = S(7.0); /* beyond q_limit = 2 pi */
+        ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(DT), &out), CPG_ERR_ARG);
+        CPG_ENSURE(zero_torques(&out) && out.mode == CPG_MODE_WALK);
+        in.q[j] = S(-7.0);
+        ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(DT), &out), CPG_ERR_ARG);
+        CPG_ENSURE(zero_torques(&out));
+#if CPG_TEST_HAS_NAN
+        in = good;
+        in.q[j] = cpg_test_nan();
+        ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(DT), &out), CPG_ERR_NUMERIC);
+        CPG_ENSURE(zero_torques(&out));
+        in = good;
+        in.qd[j] = cpg_test_inf();
+        ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(DT), &out), CPG_ERR_NUMERIC);
+        CPG_ENSURE(zero_torques(&out));
+#endif
+    }
+    in = good;
+    ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(0.0), &out), CPG_ERR_ARG);
+    CPG_ENSURE(zero_torques(&out));
+    ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(-DT), &out), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(0.021), &out), CPG_ERR_ARG); /* > dt_max */
+#if CPG_TEST_HAS_NAN
+    ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, cpg_test_nan(), &out), CPG_ERR_NUMERIC);
+#endif
+    long a0 = cpg_test_asserts;
+    ENSURE_CTL_UNCHANGED(cpg_controller_tick(NULL, &in, S(DT), &out), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, NULL, S(DT), &out), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(DT), NULL), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_run(NULL, &in, S(DT), 1, &out), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_run(&ctl, NULL, S(DT), 1, &out), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_run(&ctl, &in, S(DT), 1, NULL), CPG_ERR_ARG);
+    CPG_ENSURE(cpg_test_asserts == a0 + 6);
+    /* the first tick of a fresh controller is validated before it records the posture */
+    cpg_controller fresh;
+    CPG_ENSURE_OK(cpg_controller_init(&fresh, &d, storage, sizeof storage / sizeof storage[0]));
+    in.q[0] = S(9.0);
+    cpg_controller before = fresh;
+    CPG_ENSURE_STATUS(cpg_controller_tick(&fresh, &in, S(DT), &out), CPG_ERR_ARG);
+    CPG_ENSURE(memcmp(&before, &fresh, sizeof fresh) == 0);
+    /* and the controller still runs after the errors */
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE_OK(cpg_controller_tick(&ctl, &good, S(DT), &out));
+    return 0;
+}
+
+/* Init and set_weights with bad arguments leave an initialised controller and
+ * its storage unchanged. */
+static int test_controller_bad_defs(void)
+{
+    cpg_controller_def d = walk_def(false);
+    cpg_controller ctl;
+    const size_t len = sizeof storage / sizeof storage[0];
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, len));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output out;
+    for (long i = 0; i < 100; ++i)
+    {
+        contacts(i, in.contact);
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+    }
+    long a0 = cpg_test_asserts;
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(NULL, &d, storage, len), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, NULL, storage, len), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &d, NULL, len), CPG_ERR_ARG);
+    cpg_controller_def bad = d;
+    bad.internal_cookie = 7;
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_ARG);
+    CPG_ENSURE(cpg_test_asserts == a0 + 4);
+    for (int k = 0; k < 14; ++k)
+    {
+        bad = d;
+        switch (k)
+        {
+        case 0: bad.sign[CPG_TYPE_HIP] = S(0.5); break;
+        case 1: bad.sign[CPG_TYPE_KNEE] = S(0.0); break;
+        case 2: bad.startup_leg = 2; break;
+        case 3: bad.startup_duration = S(-0.1); break;
+        case 4: bad.startup_timeout = S(-1.0); break;
+        case 5: bad.q_limit = S(0.0); break;
+        case 6: bad.dt_max = S(0.0); break;
+        case 7: bad.lwr.n_basis = 1; break;
+        case 8: bad.lwr.h = S(-1.0); break;
+        case 9: bad.gait.K = S(2.0); break;
+        case 10: bad.pd[CPG_TYPE_KNEE].kp = S(-6.0); break;
+        case 11: bad.dmp[CPG_TYPE_HIP].alpha_z = S(0.0); break;
+        case 12: bad.dmp[CPG_TYPE_KNEE].target = (cpg_dmp_target)9; break;
+        default: bad.gait.internal_cookie = 0; break;
+        }
+        take(&ctl);
+        cpg_status s = cpg_controller_init(&ctl, &bad, storage, len);
+        if (s != CPG_ERR_ARG || !same(&ctl))
+        {
+            fprintf(stderr, "bad def case %d: %s, %s\n", k, cpg_status_str(s),
+                    same(&ctl) ? "unchanged" : "CHANGED");
+            return 1;
+        }
+    }
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &d, storage, CPG_CONTROLLER_STORAGE_LEN(NB, 0) - 1),
+                         CPG_ERR_STORAGE);
+#if CPG_TEST_HAS_NAN
+    static cpg_scalar w_nan[2 * NB];
+    memcpy(w_nan, w_fit[0], sizeof w_nan);
+    w_nan[13] = cpg_test_nan();
+    bad = d;
+    bad.weights[CPG_TYPE_KNEE] = w_nan;
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
+    bad = d;
+    bad.q_limit = cpg_test_inf();
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, w_nan, 2 * NB),
+                         CPG_ERR_NUMERIC);
+#endif
+    a0 = cpg_test_asserts;
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(NULL, CPG_TYPE_HIP, w_fit[0], 2 * NB),
+                         CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, NULL, 2 * NB),
+                         CPG_ERR_ARG);
+    CPG_ENSURE(cpg_test_asserts == a0 + 2);
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, 2, w_fit[0], 2 * NB), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, -1, w_fit[0], 2 * NB), CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_fit[1], 2 * NB - 1),
+                         CPG_ERR_STORAGE);
+#if CPG_TEST_HAS_NAN
+    /* finite weights whose forcing term overflows: the limit-cycle pre-run
+     * fails, and neither the weights nor the stored cycle change */
+    static cpg_scalar w_huge[2 * NB];
+    for (int i = 0; i < 2 * NB; ++i)
+        w_huge[i] = S(3e38);
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_huge, 2 * NB),
+                         CPG_ERR_NUMERIC);
+    /* and init with them fails without touching the controller struct */
+    bad = d;
+    bad.weights[CPG_TYPE_HIP] = w_huge;
+    cpg_controller before = ctl;
+    CPG_ENSURE_STATUS(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
+    CPG_ENSURE(memcmp(&before, &ctl, sizeof ctl) == 0);
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, len));
+#endif
+    /* valid new weights move the stored limit cycle */
+    const cpg_scalar y_before = ctl.cycle_y[CPG_TYPE_KNEE][0];
+    static cpg_scalar w_half[2 * NB];
+    for (int i = 0; i < 2 * NB; ++i)
+        w_half[i] = cpg_mul(S(0.5), w_fit[CPG_TYPE_KNEE][i]);
+    CPG_ENSURE_OK(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_half, 2 * NB));
+    CPG_ENSURE_NEAR(D(ctl.cycle_y[CPG_TYPE_KNEE][0]) - D(d.dmp[1].y_m),
+                    0.5 * (D(y_before) - D(d.dmp[1].y_m)), 1e-3);
+    cpg_controller_reset(NULL); /* must not crash */
+    return 0;
+}
+
+/* A state that becomes non-finite with valid inputs puts the controller in
+ * CPG_MODE_FAULT: zero torques, and CPG_ERR_STATE with the state unchanged
+ * until reset. The state is pushed to the edge through the public DMP call
+ * (a y that overflows in the next Euler step). Float only (Q16.16 saturates). */
+static int test_controller_fault_mode(void)
+{
+#if CPG_TEST_HAS_NAN
+    cpg_controller_def d = walk_def(false);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output out;
+    for (long i = 0; i < 100; ++i)
+    {
+        contacts(i, in.contact);
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+    }
+    CPG_ENSURE(!zero_torques(&out));
+    CPG_ENSURE_OK(cpg_dmp_set_state(&ctl.dmp[CPG_JOINT_R_KNEE], S(3e38), S(0.0)));
+    CPG_ENSURE_STATUS(cpg_controller_tick(&ctl, &in, S(DT), &out), CPG_ERR_NUMERIC);
+    CPG_ENSURE(ctl.mode == CPG_MODE_FAULT && out.mode == CPG_MODE_FAULT && zero_torques(&out));
+    ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(DT), &out), CPG_ERR_STATE);
+    CPG_ENSURE(zero_torques(&out) && out.mode == CPG_MODE_FAULT);
+    cpg_controller_reset(&ctl);
+    CPG_ENSURE(ctl.mode == CPG_MODE_WALK);
+    CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+#endif
+    return 0;
+}
+
+/* On-line learning (kinesthetic teaching): from zero weights, with the joints
+ * measured moving along the pattern (phase-locked to the controller), the
+ * DMPs learn to produce it: after 20 periods q_des follows the measured
+ * motion to within 0.02 rad (PAPER.md 2 #6: "nearly coincide"). */
+static int test_controller_online_learning(void)
+{
+    cpg_controller_def d = walk_def(true);
+    d.weights[0] = d.weights[1] = NULL;
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output out;
+    const double r0 = D(d.gait.r0);
+    double max_dev = 0.0, first_dev = 0.0;
+    const long n = 40L * T_TICKS; /* 20 periods */
+    for (long i = 0; i < n; ++i)
+    {
+        contacts(i, in.contact);
+        const double w = D(ctl.gait.omega_hat);
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        {
+            const int t = type_of(j);
+            const double sign = D(d.sign[t]), phi = D(ctl.gait.osc[j].phi);
+            const double y_m = D(d.dmp[t].y_m);
+            const double h = 1e-4;
+            const double v = cpg_demo_value(t, phi) - cpg_demo_mean(t);
+            const double dv = (cpg_demo_value(t, phi + h) - cpg_demo_value(t, phi - h)) / (2 * h);
+            in.q[j] = S(sign * (y_m + r0 * v));
+            in.qd[j] = S(sign * r0 * dv * w);
+        }
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+        double dev = 0.0;
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+            dev = fmax(dev, fabs(D(out.q_des[j]) - D(in.q[j])));
+        if (i < 2 * T_TICKS)
+            first_dev = fmax(first_dev, dev);
+        if (i >= n - 2 * T_TICKS)
+            max_dev = fmax(max_dev, dev);
+    }
+    printf("     max |q_des - q|: first period %.3g, last period %.3g rad\n", first_dev, max_dev);
+    CPG_ENSURE(first_dev > 0.1);
+    CPG_ENSURE(max_dev < 0.02);
+    CPG_ENSURE(ctl.lwr[0].n_updates > 0 && ctl.lwr[1].n_updates > 0);
+    return 0;
+}
+
+/* FNV-1a over the bytes of n values. */
+static uint64_t fnv(uint64_t h, const void *p, size_t n)
+{
+    const unsigned char *b = (const unsigned char *)p;
+    for (size_t i = 0; i < n; ++i)
+    {
+        h ^= b[i];
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+/* Hash of the documented state after 10 000 ticks of synthetic walking (with
+ * a step-time jitter so omega_hat adapts): every output of every tick, the
+ * DMP, oscillator, gait and PD fields, and the weights. */
+static int run_hash(bool learn, uint64_t *hash)
+{
+    cpg_controller_def d = walk_def(learn);
+    d.startup_duration = S(0.3);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output out;
+    uint64_t h = 1469598103934665603ull;
+    for (long i = 0; i < 10000; ++i)
+    {
+        contacts(i + (i / 1000) * 13, in.contact);
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        {
+            in.q[j] = S(0.3 * sin(0.013 * (double)i + j));
+            in.qd[j] = S(0.3 * 0.013 * 1000.0 * cos(0.013 * (double)i + j));
+        }
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+        h = fnv(h, out.torque, sizeof out.torque);
+        h = fnv(h, out.q_des, sizeof out.q_des);
+        h = fnv(h, out.phi, sizeof out.phi);
+        h = fnv(h, &out.omega_hat, sizeof out.omega_hat);
+        h = fnv(h, &out.heel_strike, sizeof out.heel_strike);
+    }
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        const cpg_scalar v[8] = {ctl.dmp[j].y, ctl.dmp[j].z, ctl.dmp[j].ydot, ctl.dmp[j].f,
+                                 ctl.gait.osc[j].phi, ctl.gait.osc[j].r, ctl.pd[j].tau,
+                                 ctl.pd[j].tau_peak};
+        h = fnv(h, v, sizeof v);
+        h = fnv(h, &ctl.pd[j].n_saturated, sizeof ctl.pd[j].n_saturated);
+    }
+    h = fnv(h, &ctl.gait.omega_hat, sizeof ctl.gait.omega_hat);
+    h = fnv(h, &ctl.gait.steps, sizeof ctl.gait.steps);
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+        h = fnv(h, ctl.lwr[t].w, sizeof(cpg_scalar) * 2u * NB);
+    CPG_ENSURE(out.mode == CPG_MODE_WALK && out.steps > 20);
+    *hash = h;
+    return 0;
+}
+
+/* Determinism: two fresh instances fed the same 10 000 ticks end in the same
+ * state (no hidden global state, no uninitialised reads). The value itself
+ * depends on the build (float vs Q16.16, libm), so it is printed, not stored. */
+static int test_controller_determinism(void)
+{
+    for (int learn = 0; learn < 2; ++learn)
+    {
+        uint64_t a, b;
+        if (run_hash(learn != 0, &a) || run_hash(learn != 0, &b))
+            return 1;
+        printf("     state hash after 10000 ticks (learning %s): %016llx\n", learn ? "on" : "off",
+               (unsigned long long)a);
+        CPG_ENSURE(a == b);
+    }
+    /* reset returns to the post-init state: the same run after reset matches */
+    cpg_controller_def d = walk_def(false);
+    cpg_controller c1, c2;
+    static cpg_scalar st2[CPG_CONTROLLER_STORAGE_LEN(NB, 1)];
+    CPG_ENSURE_OK(cpg_controller_init(&c1, &d, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE_OK(cpg_controller_init(&c2, &d, st2, sizeof st2 / sizeof st2[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output o1, o2;
+    for (long i = 0; i < 1500; ++i)
+    {
+        contacts(i, in.contact);
+        CPG_ENSURE_OK(cpg_controller_tick(&c1, &in, S(DT), &o1));
+    }
+    cpg_controller_reset(&c1);
+    for (long i = 0; i < 3000; ++i)
+    {
+        contacts(i, in.contact);
+        in.q[0] = S(0.001 * (double)(i % 100));
+        CPG_ENSURE_OK(cpg_controller_tick(&c1, &in, S(DT), &o1));
+        CPG_ENSURE_OK(cpg_controller_tick(&c2, &in, S(DT), &o2));
+        CPG_ENSURE(memcmp(o1.torque, o2.torque, sizeof o1.torque) == 0);
+        CPG_ENSURE(memcmp(o1.q_des, o2.q_des, sizeof o1.q_des) == 0);
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    cpg_test_init(argc, argv);
+    int cpg_failures = 0;
+    if (fit_weights())
+        return 1;
+    CPG_RUN(test_controller_defaults);
+    CPG_RUN(test_controller_walk_follows_pattern);
+    CPG_RUN(test_controller_startup);
+    CPG_RUN(test_controller_bad_sensors);
+    CPG_RUN(test_controller_bad_defs);
+    CPG_RUN(test_controller_fault_mode);
+    CPG_RUN(test_controller_online_learning);
+    CPG_RUN(test_controller_determinism);
+    return cpg_failures != 0;
+}

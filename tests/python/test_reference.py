@@ -1,0 +1,101 @@
+"""The C learners (through the binding) against the float64 numpy reference."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import reference as ref
+from conftest import SCALAR_EPS
+
+import cpg
+from cpg.learn import teaching_samples
+
+N, H, P0 = 25, 140.0, 100.0
+# float32 vs float64: weights agree to ~1e-4 rad relative to their scale; the
+# Q16.16 build resolves 1.5e-5 per operation and accumulates it over the sums.
+W_TOL = 2e-2 if cpg.IS_FIXED_POINT else 2e-4
+
+
+def _data(n=1500, seed=0):
+    rng = np.random.default_rng(seed)
+    phi = np.mod(np.cumsum(np.full(n, 2 * np.pi / 1000.0)), 2 * np.pi)
+    t = ref.harmonic_signal(phi / (2 * np.pi), 1.0, [(0.5, 0.2), (0.1, -0.3), (0.05, 0.02)])
+    t = t + 0.01 * rng.standard_normal(n)
+    return phi, np.ones(n), t
+
+
+def _scale(w):
+    return max(1.0, float(np.max(np.abs(w))))
+
+
+def _worst_case_tol(phi, r, h, kind):
+    """Per-weight bound of the float32 batch: rounding of n_k accumulated terms
+    (eps n_k relative) amplified by the condition number of A_k."""
+    psi = ref.kernels(phi, N, h, kind)
+    psi = np.where(psi >= 1e-3, psi, 0.0)
+    x = ref.regressor(phi, r)
+    tol = []
+    for k in range(N):
+        A = np.eye(2) / P0 + (x * psi[:, k, None]).T @ x
+        tol.append(SCALAR_EPS * np.count_nonzero(psi[:, k]) * np.linalg.cond(A))
+    return np.repeat(tol, 2)
+
+
+@pytest.mark.parametrize("kind,h", [("von_mises", H), ("gaussian", 70.0)])
+def test_batch_matches_reference(kind, h):
+    phi, r, t = _data()
+    lwr = cpg.Lwr(n_basis=N, h=h, kernel=kind, p0=P0)
+    lwr.fit_batch(phi, r, t)
+    w_ref = ref.lwr_batch(phi, r, t, N, h, P0, kind=kind)
+    tol = _worst_case_tol(phi, r, h, kind) * _scale(w_ref)
+    assert np.all(np.abs(lwr.weights - w_ref) <= tol)
+
+
+def test_rls_matches_reference_and_batch():
+    phi, r, t = _data(800, seed=1)
+    lwr = cpg.Lwr(n_basis=N, h=H, p0=P0)
+    for p, rr, tt in zip(phi, r, t):
+        lwr.update(float(p), float(rr), float(tt))
+    w_rls = ref.lwr_rls(phi, r, t, N, H, P0)
+    w_bat = ref.lwr_batch(phi, r, t, N, H, P0)
+    assert np.max(np.abs(w_rls - w_bat)) < 1e-6 * _scale(w_bat)  # the reference itself
+    assert np.max(np.abs(lwr.weights - w_rls)) <= W_TOL * _scale(w_rls)
+
+
+def test_predict_matches_reference():
+    lwr = cpg.Lwr(n_basis=N, h=H)
+    w = np.sin(0.7 * np.arange(2 * N))
+    lwr.weights = w
+    phi = np.linspace(-1.0, 8.0, 37)
+    f = lwr.predict_many(phi, r=0.8)
+    f_ref = ref.lwr_predict(w, phi, 0.8, N, H)
+    assert np.max(np.abs(f - f_ref)) <= (5e-3 if cpg.IS_FIXED_POINT else 1e-5)
+
+
+def test_teaching_targets_match_reference(cycle_path):
+    from cpg.data import read_recording
+    from cpg.demo import prepare
+    demo = prepare(read_recording(cycle_path))
+    phi, y, ydot, start = teaching_samples(demo, "knee", 1, 20.0)
+    lwr = cpg.Lwr(n_basis=N)
+    d = cpg.Dmp(lwr, alpha_z=20.0, beta_z=5.0, y_m=demo.mean("knee"))
+    f_c = np.array([d.teach(float(a), float(b), demo.omega, 0.001) for a, b in zip(y, ydot)])
+    f_ref, z_end = ref.teach_targets(y, ydot, demo.omega, 0.001, 20.0, 5.0, demo.mean("knee"))
+    scale = np.max(np.abs(f_ref))
+    assert np.max(np.abs(f_c - f_ref)) <= (1e-2 if cpg.IS_FIXED_POINT else 1e-5) * scale
+    assert d.z == pytest.approx(z_end, abs=(1e-2 if cpg.IS_FIXED_POINT else 1e-5) * scale)
+
+
+def test_rollout_matches_reference():
+    w = 0.2 * np.cos(0.3 * np.arange(2 * N))
+    lwr = cpg.Lwr(n_basis=N, h=H, learn=False)
+    lwr.weights = w
+    omega = 5.0
+    d = cpg.Dmp(lwr, alpha_z=20.0, beta_z=5.0, y_m=0.3, y0=0.1, z0=-0.2)
+    y, _, phi = d.run(cpg.Oscillator(omega=omega), 0.001, 1500)
+    y_ref, phi_ref = ref.dmp_rollout(w, N, H, omega, 0.001, 1500, 20.0, 5.0, 0.3, 0.1, -0.2)
+    assert np.max(np.abs(phi - phi_ref)) < (2e-3 if cpg.IS_FIXED_POINT else 2e-4)
+    assert np.max(np.abs(y - y_ref)) < (2e-3 if cpg.IS_FIXED_POINT else 1e-4)
+
+
+def test_eps_constant_is_for_this_build():
+    assert SCALAR_EPS in (2.0 ** -16, 2.0 ** -23)
