@@ -220,7 +220,7 @@ class Model:
                f"/// Source: {self.source}",
                f"/// Learner: {self.learner}. Angles in the human sign convention [rad];",
                "/// the controller applies the robot sign. Learned at r0 = 1.",
-               f"#ifndef {P}_H", f"#define {P}_H", "", '#include "cpg/cpg.h"', "",
+               f"#ifndef {P}_HEADER_GUARD", f"#define {P}_HEADER_GUARD", "", '#include "cpg/cpg.h"', "",
                f"/// Kernels per joint type [-].\n#define {P}_N_BASIS {int(self.n_basis)}",
                f"/// Kernel shape (cpg_kernel).\n#define {P}_KERNEL {kernel}",
                f"/// Kernel width [-] (von Mises) or [1/rad^2] (Gaussian).\n#define {P}_H "
@@ -240,7 +240,7 @@ class Model:
             for i in range(0, w.size, 4):
                 out.append("    " + ", ".join(lit(x) for x in w[i:i + 4]) + ",")
             out.append("};")
-        out += ["", f"#endif /* {P}_H */", ""]
+        out += ["", f"#endif /* {P}_HEADER_GUARD */", ""]
         return "\n".join(out)
 
 
