@@ -23,6 +23,8 @@ import cpg  # noqa: E402
 
 #: Resolution of one cpg_scalar step [-]: float32 epsilon, or 2^-16 in Q16.16.
 SCALAR_EPS = 2.0 ** -16 if cpg.IS_FIXED_POINT else 2.0 ** -23
+#: The 1 ms step as the build represents it (Q16.16 rounds it to 66 / 65536 s).
+DT_EFF = float(cpg.from_scalar(cpg.to_scalar(0.001)))
 
 
 @pytest.fixture(scope="session")

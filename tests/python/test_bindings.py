@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import SCALAR_EPS
+from conftest import DT_EFF, SCALAR_EPS
 
 import cpg
 from cpg._cpg import ffi, lib
@@ -44,7 +44,7 @@ def test_oscillator_phase_is_omega_t():
     o = cpg.Oscillator(omega=omega)
     for _ in range(n):
         o.step(dt)
-    assert o.phi == pytest.approx(math.fmod(omega * n * dt, 2 * math.pi), abs=1e-3)
+    assert o.phi == pytest.approx(math.fmod(omega * n * DT_EFF, 2 * math.pi), abs=1e-3)
     assert o.omega == pytest.approx(omega, rel=SCALAR_EPS * 4)
     o.reset_phase(7.0)
     assert o.phi == pytest.approx(7.0 - 2 * math.pi, abs=1e-5)
@@ -56,7 +56,7 @@ def test_oscillator_amplitude_euler():
     o = cpg.Oscillator(omega=omega, mu=mu, r0=0.5, r_init=1.0)
     for _ in range(n):
         o.step(dt)
-    expect = 0.5 + (1 - omega * mu * dt) ** n * 0.5
+    expect = 0.5 + (1 - omega * mu * DT_EFF) ** n * 0.5
     assert o.r == pytest.approx(expect, abs=50 * SCALAR_EPS)
 
 
@@ -103,7 +103,7 @@ def test_dmp_with_zero_forcing_converges_to_offset():
     assert y.shape == ydot.shape == phi.shape == (3000,)
     assert y[-1] == pytest.approx(0.3, abs=1e-3)
     assert dmp.y == pytest.approx(y[-1])
-    assert phi[-1] == pytest.approx(math.fmod(6.0 * 3.0, 2 * math.pi), abs=5e-3)
+    assert phi[-1] == pytest.approx(math.fmod(6.0 * 3000 * DT_EFF, 2 * math.pi), abs=5e-3)
 
 
 def test_dmp_run_equals_steps():
@@ -130,7 +130,7 @@ def test_gait_heel_strike_resets_and_adapts():
         g.step([False, False], 0.001)
     ev = g.heel_strike(cpg.gait.RIGHT)
     t_step = ev["t_step"]
-    assert t_step == pytest.approx(0.4, abs=1e-3)
+    assert t_step == pytest.approx(400 * DT_EFF, abs=1e-3)
     w_meas = math.pi / t_step
     assert g.omega_hat == pytest.approx(4.78 + 0.5 * (w_meas - 4.78), rel=1e-3)
     assert g.steps == 2 and g.stance_leg == cpg.gait.RIGHT

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import reference as ref
-from conftest import SCALAR_EPS
+from conftest import DT_EFF, SCALAR_EPS
 
 import cpg
 from cpg.learn import teaching_samples
@@ -92,7 +92,7 @@ def test_rollout_matches_reference():
     omega = 5.0
     d = cpg.Dmp(lwr, alpha_z=20.0, beta_z=5.0, y_m=0.3, y0=0.1, z0=-0.2)
     y, _, phi = d.run(cpg.Oscillator(omega=omega), 0.001, 1500)
-    y_ref, phi_ref = ref.dmp_rollout(w, N, H, omega, 0.001, 1500, 20.0, 5.0, 0.3, 0.1, -0.2)
+    y_ref, phi_ref = ref.dmp_rollout(w, N, H, omega, DT_EFF, 1500, 20.0, 5.0, 0.3, 0.1, -0.2)
     assert np.max(np.abs(phi - phi_ref)) < (2e-3 if cpg.IS_FIXED_POINT else 2e-4)
     assert np.max(np.abs(y - y_ref)) < (2e-3 if cpg.IS_FIXED_POINT else 1e-4)
 
