@@ -36,7 +36,7 @@ _CHOICES = {
 # Python keyword -> cpg_sim_config field, for the numeric options.
 _FIELDS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "tau_max",
            "refractory_s", "startup_duration", "startup_knee_lift", "startup_timeout", "init_hip",
-           "init_knee", "init_noise", "foot_radius", "friction", "scale", "dt", "fall_hip_height",
+           "init_knee", "init_noise", "torso_mass", "thigh_com", "foot_radius", "friction", "scale", "dt", "fall_hip_height",
            "velocity_iterations", "position_iterations", "seed")
 
 

@@ -61,6 +61,8 @@ typedef struct cpg_sim_config
     double init_knee;          ///< [rad]
     unsigned seed;             ///< 0: exact posture; else the posture is perturbed by +-init_noise.
     double init_noise;         ///< [rad]
+    double torso_mass;         ///< Table I: 1.0 (the text's "about 3 kg" suggests ~2) [kg].
+    double thigh_com;          ///< Thigh COM distance from the hip (not in Table I) [m].
     double foot_radius;        ///< [m]
     double friction;           ///< [-]
     double scale;              ///< Box2D world units per metre [-].

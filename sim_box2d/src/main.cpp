@@ -39,6 +39,7 @@ void usage(FILE *f)
         "  --refractory S      ignore heel strikes closer than S to the previous (0.1)\n"
         "  --init-hip RAD --init-knee RAD   standing posture, robot convention (0, 0)\n"
         "  --foot-radius M --friction MU --scale UNITS_PER_M --iterations V,P --dt S\n"
+        "  --torso-mass KG --thigh-com M   model ablations (Table I: 1.0; COM 0.1 m from the hip)\n"
         "  --quiet             no progress line\n"
         "  --help              this text\n",
         kDefaultDemo);
@@ -153,6 +154,8 @@ int main(int argc, char **argv)
         else if (a == "--init-hip") c.init_hip = dval();
         else if (a == "--init-knee") c.init_knee = dval();
         else if (a == "--foot-radius") c.foot_radius = dval();
+        else if (a == "--torso-mass") c.torso_mass = dval();
+        else if (a == "--thigh-com") c.thigh_com = dval();
         else if (a == "--friction") c.friction = dval();
         else if (a == "--scale") c.scale = dval();
         else if (a == "--dt") c.dt = dval();

@@ -57,6 +57,8 @@ cpg_sim_config cpg_sim_default_config(void)
     c.init_knee = 0.0;
     c.seed = 0;
     c.init_noise = 0.02;
+    c.torso_mass = 1.0;
+    c.thigh_com = 0.1;
     c.foot_radius = 0.01;
     c.friction = 1.0;
     c.scale = 10.0;

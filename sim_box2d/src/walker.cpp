@@ -97,9 +97,12 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
         !(cfg.tau_max > 0.0) || !(cfg.r0 >= 0.0) || !(cfg.kp_hip >= 0.0) || !(cfg.kp_knee >= 0.0) ||
         !(cfg.kd >= 0.0) || (cfg.actuation != CPG_SIM_ACT_MOTOR && cfg.actuation != CPG_SIM_ACT_TORQUE) ||
         !(cfg.init_noise >= 0.0) || !(cfg.startup_duration >= 0.0) || !(cfg.startup_timeout >= 0.0) ||
-        !(cfg.refractory_s >= 0.0))
+        !(cfg.refractory_s >= 0.0) ||
+        !(cfg.torso_mass > 0.0) || !(cfg.thigh_com >= 0.0 && cfg.thigh_com <= 0.2))
         throw std::invalid_argument("configuration value out of range");
 
+    bp_.m_torso = cfg.torso_mass;
+    bp_.c_thigh = cfg.thigh_com;
     bp_.foot_radius = cfg.foot_radius;
     bp_.friction = cfg.friction;
     bp_.scale = cfg.scale;
@@ -220,15 +223,21 @@ int Walker::step(long n)
         mode_ = out.mode;
 
         // slip of the stance foot: contact point x + r * shank angle is constant when rolling
-        if (stance_ >= 0 && c[static_cast<size_t>(stance_)])
+        if (stance_ >= 0)
         {
+            const bool in = c[static_cast<size_t>(stance_)];
             const double xc = biped_->foot_x(stance_) + r * biped_->shank_angle(stance_);
-            if (!slip_ref_set_)
+            if (in && !slip_ref_set_)
             {
                 slip_ref_ = xc;
                 slip_ref_set_ = true;
             }
-            slip_max_ = std::max(slip_max_, std::fabs(xc - slip_ref_));
+            if (in)
+                shift_max_ = std::max(shift_max_, std::fabs(xc - slip_ref_));
+            if (in && contact_prev_)
+                slip_sum_ += std::fabs(xc - xc_prev_);  // sliding while touching
+            contact_prev_ = in;
+            xc_prev_ = xc;
         }
         if (out.heel_strike != CPG_LEG_NONE)
         {
@@ -240,7 +249,8 @@ int Walker::step(long n)
             e.omega_hat = omega_hat_;
             e.phi_before = D(out.phi_before);
             e.length = biped_->foot_x(leg) - biped_->foot_x(1 - leg);
-            e.slip = slip_max_;
+            e.slip = slip_sum_;
+            e.shift = shift_max_;
             const long late = e.t_step > 0.0 ? static_cast<long>(0.3 * e.t_step / dt) : 0;
             double acc = 0.0;
             for (long k = 0; k < late && k < kRing; ++k)
@@ -250,7 +260,9 @@ int Walker::step(long n)
             steps_ = static_cast<int>(out.steps);
             stance_ = leg;
             slip_ref_set_ = false;
-            slip_max_ = 0.0;
+            shift_max_ = 0.0;
+            slip_sum_ = 0.0;
+            contact_prev_ = false;
         }
         if (cfg_.log)
         {
@@ -329,7 +341,7 @@ std::string Walker::summary_json() const
 {
     const double dur = static_cast<double>(tick_) * cfg_.dt;
     const double dist = biped_->hip_x() - x0_;
-    std::vector<double> omegas, tsteps, lengths, slips, knee_late, tevents;
+    std::vector<double> omegas, tsteps, lengths, slips, shifts, knee_late, tevents;
     for (const StepEvent &e : events_)
     {
         omegas.push_back(e.omega_hat);
@@ -339,6 +351,7 @@ std::string Walker::summary_json() const
             tsteps.push_back(e.t_step);
             lengths.push_back(e.length);
             slips.push_back(e.slip);
+            shifts.push_back(e.shift);
             knee_late.push_back(e.knee_late_swing);
         }
     }
@@ -351,9 +364,12 @@ std::string Walker::summary_json() const
     }
     double m_total = biped_->total_mass();
     const double cot = dist > 0.0 ? energy_ / (m_total * bp_.gravity * dist) : NAN;
-    double slip_max10 = 0.0;
+    double slip_max10 = 0.0, shift_max10 = 0.0;
     for (size_t i = slips.size() > 10 ? slips.size() - 10 : 0; i < slips.size(); ++i)
+    {
         slip_max10 = std::max(slip_max10, slips[i]);
+        shift_max10 = std::max(shift_max10, shifts[i]);
+    }
     // steps to within 5 % of the final omega (counted in heel strikes)
     int conv = -1;
     if (!omegas.empty())
@@ -388,12 +404,14 @@ std::string Walker::summary_json() const
     o << "  \"step_time_mean_s\": " << jnum(mean_last(tsteps, 10)) << ",\n";
     o << "  \"step_length_mean_m\": " << jnum(mean_last(lengths, 10)) << ",\n";
     o << "  \"slip_max_last10_m\": " << jnum(slip_max10) << ",\n";
+    o << "  \"touchdown_shift_max_last10_m\": " << jnum(shift_max10) << ",\n";
     o << "  \"knee_late_swing_torque_Nm\": " << jnum(mean_last(knee_late, 10)) << ",\n";
     o << "  \"omega_per_step\": " << jlist(omegas) << ",\n";
     o << "  \"heel_strike_times_s\": " << jlist(tevents) << ",\n";
     o << "  \"step_times_s\": " << jlist(tsteps) << ",\n";
     o << "  \"step_lengths_m\": " << jlist(lengths) << ",\n";
     o << "  \"slip_per_step_m\": " << jlist(slips) << ",\n";
+    o << "  \"touchdown_shift_per_step_m\": " << jlist(shifts) << ",\n";
     o << "  \"peak_torque_Nm\": {";
     for (int j = 0; j < 4; ++j)
         o << (j ? ", " : "") << "\"" << jn[j] << "\": " << jnum(peak_[static_cast<size_t>(j)]);

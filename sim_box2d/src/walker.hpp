@@ -26,7 +26,9 @@ struct StepEvent
     double omega_hat;  ///< after the update [rad/s]
     double phi_before; ///< striking leg's phase before the reset [rad]
     double length;     ///< striking foot x minus the other foot x [m]
-    double slip;       ///< largest slip of the previous stance foot over the step [m]
+    double slip;       ///< sliding of the previous stance foot over the step, summed over in-contact ticks [m]
+    double shift;      ///< largest displacement of its contact point from the touchdown point,
+                       ///< including re-landings after a bounce [m]
     double knee_late_swing; ///< mean |knee torque| of the striking leg over the last 30 % of the step [N m]
 };
 
@@ -73,8 +75,8 @@ class Walker
     std::vector<StepEvent> events_;
     // slip tracking of the current stance foot (rolling-corrected contact point)
     int stance_ = -1;
-    double slip_ref_ = 0.0, slip_max_ = 0.0;
-    bool slip_ref_set_ = false;
+    double slip_ref_ = 0.0, shift_max_ = 0.0, slip_sum_ = 0.0, xc_prev_ = 0.0;
+    bool slip_ref_set_ = false, contact_prev_ = false;
     // recent |knee torque| per leg for the late-swing measure (ring buffer of ticks)
     static constexpr int kRing = 4096;
     std::array<std::vector<float>, 2> knee_ring_;

@@ -32,8 +32,8 @@ def test_walks_without_falling_or_slipping():
     # every heel strike alternates legs (the debounced network, not the raw contacts)
     legs = w.events[:, 1]
     assert np.all(legs[1:] != legs[:-1])
-    # "no foot slipping more than a few mm per step"
-    assert max(s["slip_per_step_m"][-10:]) < 0.01
+    # "no foot slipping more than a few mm per step" (sliding while in contact)
+    assert max(s["slip_per_step_m"][-10:]) < 0.005
     # raw contacts chatter: more rising edges than heel strikes
     rises = sum(int(np.sum(np.diff(w.log[c]) > 0.5)) for c in ("contact_l", "contact_r"))
     assert rises >= len(w.events)

@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""The issue's walking targets, measured: 9 walks from standing (omega0 in
+{4.19, 4.78, 10} rad/s x K in {0.2, 0.5, 0.8}), 60 s each, with the sim's
+default (walking) parameters, plus the sim speed. Prints a table and PASS/FAIL
+per target; writes figures/sim/targets.json. Exit status 0 even if a target
+fails (it is a measurement, not a test); --strict makes failures exit 1.
+
+Targets (issue 4): no fall in 60 s; the same final omega within 1 %; that omega
+within 15 % of the pendulum estimate 7.87 rad/s (eq 21, PAPER.md erratum 7);
+within 5 % of its final value in <= 15 steps at K = 0.5; stance-foot slip of a
+few mm per step at most (sliding while in contact; the
+shift of the contact point after post-touchdown bounces is reported beside it); >= 250x real time for the full closed loop.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from cpg import sim
+
+ROOT = Path(__file__).resolve().parents[1]
+DEMO = ROOT / "data" / "gait" / "opensim_subject01_walk_right_cycle.csv"
+SOURCE = {"demo": DEMO}  # or {"model": path} with --model
+PENDULUM = 7.874  # rad/s, eq (21) with sqrt(l_human / l_robot)
+
+
+def steps_to_within(omegas: list, final: float, tol: float = 0.05) -> int:
+    """Heel strikes after which every omega-hat stays within tol of final."""
+    n = 0
+    for i, w in enumerate(omegas):
+        if abs(w - final) > tol * final:
+            n = i + 1
+    return n
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--model", type=Path, default=None,
+                    help="learned .cpgmodel (default: the sim learns from the bundled demo CSV)")
+    ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--strict", action="store_true")
+    ap.add_argument("--paper", action="store_true", help="Table II values exactly instead of the defaults")
+    ap.add_argument("--out", type=Path, default=ROOT / "figures" / "sim" / "targets.json")
+    a = ap.parse_args()
+    if a.model is not None:
+        SOURCE.clear()
+        SOURCE["model"] = a.model
+
+    rows = []
+    print("%7s %4s %6s %8s %8s %7s %7s %7s %8s %7s %6s" % ("omega0", "K", "fell", "omega*", "vs7.87",
+          "to5%", "T_step", "v_m/s", "slip_mm", "CoT", "RTx"))
+    for w0 in (4.19, 4.78, 10.0):
+        for K in (0.2, 0.5, 0.8):
+            s = sim.Sim(**SOURCE, log=False, omega0=w0, K=K, paper=a.paper)
+            s.run(a.duration)
+            m = s.summary()
+            om = m["omega_per_step"]
+            final = float(np.mean(om[-20:])) if om else float("nan")
+            r = {"omega0": w0, "K": K, "fell": m["fell"], "fall_time_s": m["fall_time_s"],
+                 "omega_final": final, "omega_last": m["omega_final"],
+                 "pct_vs_pendulum": 100.0 * (final - PENDULUM) / PENDULUM,
+                 "steps_to_5pct": steps_to_within(om, final), "steps": m["steps"],
+                 "step_time_s": m["step_time_mean_s"], "step_length_m": m["step_length_mean_m"],
+                 "speed_mps": m["speed_mps"], "slip_max_mm": 1000.0 * max(m["slip_per_step_m"][-20:] or [float("nan")]),
+                 "touchdown_shift_max_mm": 1000.0 * max(m["touchdown_shift_per_step_m"][-20:] or [float("nan")]),
+                 "cot": m["cost_of_transport"], "realtime_factor": m["realtime_factor"]}
+            rows.append(r)
+            print("%7.2f %4.1f %6s %8.3f %+7.1f%% %7d %7.3f %7.3f %8.2f %7.3f %6.0f" % (
+                w0, K, r["fell"], final, r["pct_vs_pendulum"], r["steps_to_5pct"], r["step_time_s"] or 0,
+                r["speed_mps"], r["slip_max_mm"], r["cot"] or float("nan"), r["realtime_factor"]))
+
+    finals = np.array([r["omega_final"] for r in rows])
+    spread = float(np.ptp(finals) / finals.mean())
+    rt = min(r["realtime_factor"] for r in rows)
+    targets = [
+        ("no fall in %g s (9 runs)" % a.duration, all(not r["fell"] for r in rows),
+         "%d/9 fell" % sum(r["fell"] for r in rows)),
+        ("same final omega within 1 %", spread < 0.01, "spread %.2f %% (%.3f..%.3f rad/s)"
+         % (100 * spread, finals.min(), finals.max())),
+        ("within 15 % of 7.87 rad/s", all(abs(r["pct_vs_pendulum"]) < 15 for r in rows),
+         "%+.1f %% (mean %.3f rad/s)" % (100 * (finals.mean() - PENDULUM) / PENDULUM, finals.mean())),
+        ("within 5 % in <= 15 steps at K = 0.5", all(r["steps_to_5pct"] <= 15 for r in rows if r["K"] == 0.5),
+         "steps %s" % [r["steps_to_5pct"] for r in rows if r["K"] == 0.5]),
+        ("stance sliding <= 5 mm per step (last 20)", all(r["slip_max_mm"] <= 5.0 for r in rows),
+         "max %.2f mm; touchdown point shift after bounces max %.1f mm"
+         % (max(r["slip_max_mm"] for r in rows), max(r["touchdown_shift_max_mm"] for r in rows))),
+        (">= 250x real time", rt >= 250, "slowest %.0fx (log off, sim clock)" % rt),
+    ]
+    print()
+    for name, ok, detail in targets:
+        print("%-4s %-40s %s" % ("PASS" if ok else "FAIL", name, detail))
+    a.out.parent.mkdir(parents=True, exist_ok=True)
+    a.out.write_text(json.dumps({"runs": rows, "targets": [{"target": n, "pass": bool(o), "detail": d}
+                                                            for n, o, d in targets],
+                                 "paper_values": a.paper, "duration_s": a.duration}, indent=1) + "\n")
+    return 1 if a.strict and not all(o for _, o, _ in targets) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# The main demo: build the simulator, install the Python package, learn the DMPs
+# from the bundled human demonstration, walk the Box2D biped from standing with
+# frequency adaptation, print the summary, write the figures and the GIF, and
+# measure the targets.
+#   bash scripts/run_demo.sh            # ~1 min on 2 cores
+# Outputs: figures/sim/*.png, walker.gif, summary.json, targets.json (committed),
+#          build/demo/model.cpgmodel, build/demo/walk.csv (not committed).
+# CPG_PIP_TARGET=DIR installs the package into DIR (PYTHONPATH) instead of the
+# current Python environment.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PY=${PYTHON:-python3}
+BUILD=${CPG_DEMO_BUILD:-build/demo}
+DEMO=data/gait/opensim_subject01_walk_right_cycle.csv
+
+echo "== build sim_box2d (CMake, $BUILD)"
+cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_TESTS=OFF \
+  -DCPG_BUILD_BENCH=OFF >/dev/null
+cmake --build "$BUILD" -j2 --target sim_box2d
+
+echo "== install the Python package (cpg, cpg.sim)"
+PIP=("$PY" -m pip install -q --root-user-action=ignore --force-reinstall --no-deps)
+if $PY -c "import cffi, setuptools, wheel" >/dev/null 2>&1; then PIP+=(--no-build-isolation); fi
+if [ -n "${CPG_PIP_TARGET:-}" ]; then
+  PIP+=(--target "$CPG_PIP_TARGET")
+  export PYTHONPATH="$CPG_PIP_TARGET${PYTHONPATH:+:$PYTHONPATH}"
+fi
+"${PIP[@]}" ./python
+
+echo "== learn the DMPs from the demonstration ($DEMO)"
+mkdir -p "$BUILD/demo"
+MODEL="$BUILD/demo/model.cpgmodel"
+$PY -m cpg fit "$DEMO" --out "$MODEL"
+
+echo "== walk from standing: omega0 4.78 rad/s, K 0.5, 20 s"
+"$BUILD/sim_box2d/sim_box2d" --model "$MODEL" --omega0 4.78 --K 0.5 --duration 20 \
+  --log "$BUILD/demo/walk.csv" --summary "$BUILD/demo/walk_summary.json" --quiet \
+  | $PY -c 'import json, sys
+s = json.load(sys.stdin)
+print("fell %s, %d steps, %.2f m, %.3f m/s, omega %.3f rad/s (pendulum 7.87: %+.1f %%), step %.3f s, CoT %.3f"
+      % (s["fell"], s["steps"], s["distance_m"], s["speed_mps"], s["omega_final"],
+         s["omega_vs_pendulum_pct"], s["step_time_mean_s"], s["cost_of_transport"]))'
+
+echo "== figures (figures/sim/)"
+$PY scripts/sim_figures.py --model "$MODEL"
+
+echo "== targets (9 walks of 60 s)"
+$PY scripts/check_targets.py --model "$MODEL"

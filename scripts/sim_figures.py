@@ -1,0 +1,280 @@
+#!/usr/bin/env python3
+"""Figures of the Box2D biped walking on the learned CPG (paper Figs 7-12 and more).
+
+Writes into figures/sim/ (default):
+  joints.png      Figs 7-8: desired and actual hip and knee angles of both legs, 0-10 s,
+                  heel strikes marked
+  step_zoom.png   Figs 9-10: left leg over 4 steps from t = 15 s, angles and torque
+                  commands, late swing of the left knee shaded (the passive knee)
+  stick.png       Fig 11: stick figures of one step at 15 frames/s
+  walker.gif      animation of the walker (first 8 s, 25 frames/s)
+  adaptation.png  Fig 12: step duration per step and omega-hat over time, K = 0.2 / 0.5 / 0.8,
+                  from omega0 = 4.78, 4.19 and 10 rad/s; pendulum estimate 7.87 rad/s
+  sweep.png       fixed-omega sweep (adaptation off): speed and cost of transport vs omega,
+                  where the adaptation lands marked
+  summary.json    the summary of the main walk (omega0 4.78, K 0.5, 20 s)
+  sweep.csv, adaptation.csv   the numbers behind the plots
+Needs the cpg package with cpg.sim (pip install ./python) and matplotlib, pillow.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib import animation  # noqa: E402
+
+from cpg import sim  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+DEMO = ROOT / "data" / "gait" / "opensim_subject01_walk_right_cycle.csv"
+SOURCE = {"demo": DEMO}  # or {"model": path} with --model
+PENDULUM = 7.874
+JOINTS = [("lhip", "left hip"), ("lknee", "left knee"), ("rhip", "right hip"), ("rknee", "right knee")]
+
+
+def heel_lines(ax, ev, t0, t1, leg=None):
+    for t, lg, _, _ in ev:
+        if t0 <= t <= t1 and (leg is None or lg == leg):
+            ax.axvline(t, color="C2" if lg == 0 else "C3", lw=0.6, alpha=0.6)
+
+
+def fig_joints(w, out):
+    log, ev = w.log, w.events
+    m = log["t"] <= 10.0
+    fig, axs = plt.subplots(4, 1, figsize=(10, 8), sharex=True)
+    for ax, (k, name) in zip(axs, JOINTS):
+        ax.plot(log["t"][m], log["qdes_" + k][m], "k--", lw=0.9, label="desired")
+        ax.plot(log["t"][m], log["q_" + k][m], "C0", lw=1.0, label="actual")
+        heel_lines(ax, ev, 0, 10)
+        ax.set_ylabel(name + " [rad]")
+        ax.grid(alpha=0.3)
+    axs[0].legend(loc="upper right", fontsize=8)
+    axs[0].set_title("Joint angles, robot convention (hip q = torso - thigh, knee q = flexion); "
+                     "green/red lines: left/right heel strikes")
+    axs[-1].set_xlabel("t [s]")
+    fig.tight_layout()
+    fig.savefig(out / "joints.png", dpi=90)
+    plt.close(fig)
+
+
+def fig_zoom(w, out, t_from=15.0):
+    log, ev = w.log, w.events
+    left = [e for e in ev if e[1] == 0 and e[0] >= t_from]
+    if len(left) < 3:
+        return {}
+    t0, t1 = left[0][0], left[2][0]
+    m = (log["t"] >= t0) & (log["t"] <= t1)
+    fig, axs = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
+    for ax, k, name in ((axs[0], "lhip", "left hip [rad]"), (axs[1], "lknee", "left knee [rad]")):
+        ax.plot(log["t"][m], log["qdes_" + k][m], "k--", lw=0.9, label="desired")
+        ax.plot(log["t"][m], log["q_" + k][m], "C0", label="actual")
+        ax.set_ylabel(name)
+    axs[2].plot(log["t"][m], log["tau_lhip"][m], "C1", label="hip torque")
+    axs[2].plot(log["t"][m], log["tau_lknee"][m], "C4", label="knee torque")
+    axs[2].set_ylabel("torque command [N m]")
+    # late swing of the left leg: the last 30 % of each step that ends in a left heel strike
+    late = []
+    for t, lg, ts, _ in ev:
+        if lg == 0 and t0 < t <= t1 and ts > 0:
+            a = t - 0.3 * ts
+            for ax in axs:
+                ax.axvspan(a, t, color="C4", alpha=0.12)
+            mm = (log["t"] >= a) & (log["t"] < t)
+            late.append(float(np.mean(np.abs(log["tau_lknee"][mm]))))
+    stance_peak = float(np.max(np.abs(log["tau_lknee"][m])))
+    for ax in axs:
+        heel_lines(ax, ev, t0, t1)
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axs[0].set_title("Left leg, 4 steps from t = %.2f s; shaded: late swing (last 30 %% of the step)\n"
+                     "mean |knee torque| in late swing %.3f N m vs peak %.2f N m"
+                     % (t0, np.mean(late) if late else float("nan"), stance_peak), fontsize=9)
+    axs[-1].set_xlabel("t [s]")
+    fig.tight_layout()
+    fig.savefig(out / "step_zoom.png", dpi=90)
+    plt.close(fig)
+    return {"knee_late_swing_mean_abs_Nm": float(np.mean(late)) if late else None,
+            "knee_peak_abs_Nm": stance_peak, "window_s": [float(t0), float(t1)]}
+
+
+def draw_robot(ax, log, i, alpha=1.0, offset=0.0):
+    for side, c in (("l", "C0"), ("r", "C3")):
+        xs = [log["hip_x"][i] - offset, log["knee_%sx" % side][i] - offset, log["foot_%sx" % side][i] - offset]
+        ys = [log["hip_y"][i], log["knee_%sy" % side][i], log["foot_%sy" % side][i]]
+        ax.plot(xs, ys, color=c, lw=2, alpha=alpha, solid_capstyle="round")
+        ax.plot(xs[-1], ys[-1], "o", color=c, ms=3, alpha=alpha)
+    ax.plot(log["hip_x"][i] - offset, log["hip_y"][i], "ks", ms=5, alpha=alpha)
+
+
+def fig_stick(w, out, t_from=15.0):
+    log, ev = w.log, w.events
+    hs = [e for e in ev if e[0] >= t_from]
+    if len(hs) < 2:
+        return
+    t0, t1 = hs[0][0], hs[1][0]
+    idx = np.arange(int(round(t0 / 0.001)), int(round(t1 / 0.001)) + 1, 67)  # 15 frames/s
+    fig, ax = plt.subplots(figsize=(9, 3.2))
+    for n, i in enumerate(idx):
+        draw_robot(ax, log, i, alpha=0.25 + 0.75 * n / max(1, len(idx) - 1))
+    ax.axhline(0, color="k", lw=1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title("One step (t = %.2f-%.2f s, %.3f s) at 15 frames/s; blue left, red right leg"
+                 % (t0, t1, t1 - t0), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out / "stick.png", dpi=90)
+    plt.close(fig)
+
+
+def gif(w, out, seconds=8.0, fps=25):
+    log = w.log
+    n = min(len(log["t"]), int(seconds / 0.001))
+    frames = list(range(0, n, int(1000 / fps)))
+    fig, ax = plt.subplots(figsize=(5, 2.6))
+
+    def draw(k):
+        ax.clear()
+        i = frames[k]
+        x = log["hip_x"][i]
+        draw_robot(ax, log, i)
+        ax.axhline(0, color="k", lw=1)
+        for gx in np.arange(np.floor(x - 1), x + 1, 0.1):  # ground ticks show the motion
+            ax.plot([gx, gx - 0.02], [0, -0.02], "k", lw=0.6)
+        ax.set_xlim(x - 0.5, x + 0.5)
+        ax.set_ylim(-0.03, 0.45)
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.set_title("t = %.2f s   omega = %.2f rad/s   x = %.2f m" % (log["t"][i], log["omega_hat"][i], x),
+                     fontsize=8)
+
+    anim = animation.FuncAnimation(fig, draw, frames=len(frames))
+    anim.save(out / "walker.gif", writer=animation.PillowWriter(fps=fps), dpi=60)
+    plt.close(fig)
+
+
+def fig_adaptation(out, duration):
+    rows = []
+    fig, axs = plt.subplots(3, 2, figsize=(11, 9))
+    for r, w0 in enumerate((4.78, 4.19, 10.0)):
+        for K, c in ((0.2, "C0"), (0.5, "C1"), (0.8, "C2")):
+            s = sim.Sim(**SOURCE, log=False, omega0=w0, K=K)
+            s.run(duration)
+            m = s.summary()
+            om = np.array(m["omega_per_step"])
+            ts = np.array(m["heel_strike_times_s"])
+            st = np.array(m["step_times_s"])
+            final = float(np.mean(om[-20:]))
+            rows.append({"omega0": w0, "K": K, "omega_final": final, "step_s": float(np.mean(st[-20:])),
+                         "pct_vs_pendulum": 100 * (final - PENDULUM) / PENDULUM})
+            axs[r, 0].plot(np.arange(1, len(st) + 1), st, ".-", color=c, ms=3, lw=0.7, label="K = %.1f" % K)
+            axs[r, 1].step(np.concatenate([[0.0], ts]), np.concatenate([[w0], om]), where="post", color=c,
+                           lw=1.0, label="K = %.1f: %.2f rad/s" % (K, final))
+        axs[r, 1].axhline(PENDULUM, color="k", ls=":", lw=1)
+        axs[r, 1].text(0.5, PENDULUM, "pendulum estimate 7.87", fontsize=7, va="bottom")
+        axs[r, 0].axhline(np.pi / PENDULUM, color="k", ls=":", lw=1)
+        axs[r, 0].set_xlim(0, 60)
+        axs[r, 1].set_xlim(0, 20)
+        axs[r, 0].set_ylabel("step duration [s]")
+        axs[r, 1].set_ylabel("omega-hat [rad/s]")
+        axs[r, 1].set_title("omega0 = %.2f rad/s" % w0, fontsize=9)
+        axs[r, 1].legend(fontsize=7, loc="lower right" if w0 < 8 else "upper right")
+        axs[r, 0].legend(fontsize=7)
+        for ax in axs[r]:
+            ax.grid(alpha=0.3)
+    axs[2, 0].set_xlabel("step number")
+    axs[2, 1].set_xlabel("t [s]")
+    mean_final = np.mean([r["omega_final"] for r in rows])
+    fig.suptitle("Frequency adaptation (eq 19) from standing: adapted %.2f rad/s (step %.3f s) vs pendulum "
+                 "estimate 7.87 rad/s (%+.0f %%)" % (mean_final, np.pi / mean_final,
+                                                     100 * (mean_final - PENDULUM) / PENDULUM), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out / "adaptation.png", dpi=90)
+    plt.close(fig)
+    with open(out / "adaptation.csv", "w", newline="") as f:
+        wr = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        wr.writeheader()
+        wr.writerows(rows)
+    return rows
+
+
+def fig_sweep(out, omega_adapted, duration):
+    rows = []
+    for w in np.arange(5.0, 17.01, 0.5):
+        s = sim.Sim(**SOURCE, log=False, omega0=float(w), adapt=False)
+        s.run(duration)
+        m = s.summary()
+        rows.append({"omega": float(w), "fell": m["fell"], "fall_time_s": m["fall_time_s"],
+                     "speed_mps": m["speed_mps"], "cot": m["cost_of_transport"],
+                     "step_s": m["step_time_mean_s"], "slip_max_mm": 1000 * max(m["slip_per_step_m"][-10:] or [0])})
+    ok = [r for r in rows if not r["fell"]]
+    fig, axs = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    axs[0].plot([r["omega"] for r in ok], [r["speed_mps"] for r in ok], "o-", ms=4)
+    axs[1].plot([r["omega"] for r in ok], [r["cot"] for r in ok], "o-", ms=4, color="C1")
+    for r in rows:
+        if r["fell"]:
+            for ax in axs:
+                ax.axvline(r["omega"], color="r", alpha=0.15, lw=6)
+    for ax in axs:
+        ax.axvline(omega_adapted, color="k", ls="--", lw=1)
+        ax.axvline(PENDULUM, color="k", ls=":", lw=1)
+        ax.grid(alpha=0.3)
+    axs[0].set_ylabel("speed [m/s]")
+    axs[1].set_ylabel("cost of transport [-]")
+    axs[1].set_xlabel("fixed omega (adaptation off) [rad/s]")
+    axs[0].set_title("Fixed-frequency walks, %g s each (red: fell). Dashed: adapted omega %.2f; dotted: 7.87"
+                     % (duration, omega_adapted), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out / "sweep.png", dpi=90)
+    plt.close(fig)
+    with open(out / "sweep.csv", "w", newline="") as f:
+        wr = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        wr.writeheader()
+        wr.writerows(rows)
+    return rows
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--model", type=Path, default=None,
+                    help="learned .cpgmodel (default: the sim learns from the bundled demo CSV)")
+    ap.add_argument("--out", type=Path, default=ROOT / "figures" / "sim")
+    ap.add_argument("--no-gif", action="store_true")
+    a = ap.parse_args()
+    if a.model is not None:
+        SOURCE.clear()
+        SOURCE["model"] = a.model
+    a.out.mkdir(parents=True, exist_ok=True)
+    w = sim.walk(duration=20.0, **SOURCE, omega0=4.78, K=0.5)
+    fig_joints(w, a.out)
+    knee = fig_zoom(w, a.out)
+    fig_stick(w, a.out)
+    if not a.no_gif:
+        gif(w, a.out)
+    summary = dict(w.summary)
+    summary["knee_late_swing"] = knee
+    (a.out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+    rows = fig_adaptation(a.out, 60.0)
+    adapted = float(np.mean([r["omega_final"] for r in rows]))
+    sweep = fig_sweep(a.out, adapted, 30.0)
+    ok = [r for r in sweep if not r["fell"]]
+    best = min(ok, key=lambda r: r["cot"]) if ok else None
+    print("adapted omega %.3f rad/s (%+.1f %% vs pendulum 7.87); step %.3f s" % (
+        adapted, 100 * (adapted - PENDULUM) / PENDULUM, np.pi / adapted))
+    if best:
+        print("fixed-omega sweep: lowest cost of transport %.3f at omega %.1f rad/s (adapted lands at %.2f)"
+              % (best["cot"], best["omega"], adapted))
+    print("knee late swing: %s" % knee)
+    print("figures in %s" % a.out)
+
+
+if __name__ == "__main__":
+    main()
