@@ -103,6 +103,20 @@ class Controller:
         check(lib.cpg_controller_init(self._c, d, ptr(self._storage), length),
               "cpg_controller_init")
 
+    @classmethod
+    def from_model(cls, model: Any, params: Optional[Dict[str, Any]] = None) -> "Controller":
+        """A controller running a cpg.model.Model: its kernels (N, shape, h), weights
+        and DMP gains alpha_z/beta_z. The run-time y_m, r0 and sign stay the
+        controller defaults (Table II: hip 0, knee 0.35 rad, r0 0.7, hip sign -1)
+        unless ``params`` overrides them; params are applied last."""
+        p: Dict[str, Any] = {}
+        for t in (HIP, KNEE):
+            p[f"dmp.{t}.alpha_z"] = model.alpha_z
+            p[f"dmp.{t}.beta_z"] = model.beta_z
+        p.update(params or {})
+        return cls(model.weights["hip"], model.weights["knee"], n_basis=model.n_basis,
+                   h=model.h, kernel=model.kernel, params=p)
+
     @property
     def n_basis(self) -> int:
         """Kernels per regressor [-]."""

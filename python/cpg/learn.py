@@ -136,8 +136,9 @@ def teaching_samples(demo: Demonstration, joint: str, n_passes: int,
 
 def _teach(dmp: Dmp, y: np.ndarray, ydot: np.ndarray, omega: float, dt: float,
            start: int, lwr: Optional[Lwr], phi: Optional[np.ndarray]) -> np.ndarray:
-    """Run cpg_dmp_teach over the samples; from index start on, collect targets,
-    and if lwr is given also run cpg_lwr_update (the RLS learner)."""
+    """Run cpg_dmp_teach over the samples; from index start on, either collect the
+    targets (lwr None) or feed each to cpg_lwr_update (the RLS learner; returns
+    no targets). Calls lib directly: this loop is the learning-time budget."""
     teach, update = lib.cpg_dmp_teach, lib.cpg_lwr_update
     dc = dmp._c
     out = ffi.new("cpg_scalar *")
@@ -164,11 +165,9 @@ def _teach(dmp: Dmp, y: np.ndarray, ydot: np.ndarray, omega: float, dt: float,
             s = teach(dc, ys[k], yds[k], w, h, out)
             if s:
                 check(s, "cpg_dmp_teach")
-            f = out[0]
-            s = update(lc, ps[k], one, f)
+            s = update(lc, ps[k], one, out[0])
             if s:
                 check(s, "cpg_lwr_update")
-            targets.append(f)
     return np.asarray(targets)
 
 

@@ -77,12 +77,13 @@ def test_model_of_a_fit_drives_the_controller(demo, tmp_path):
     from_fit(res).save(p)
     m = Model.load(p)
     assert np.array_equal(m.weights["knee"], res.joints["knee"].weights)
-    ctl = cpg.Controller(m.weights["hip"], m.weights["knee"], n_basis=m.n_basis, h=m.h,
-                         params={"startup_duration": 0.0, "gait.r0": 1.0, "gait.adapt": False,
-                                 "gait.omega0": m.omega_demo, "dmp.0.alpha_z": m.alpha_z,
-                                 "dmp.0.beta_z": m.beta_z, "dmp.1.alpha_z": m.alpha_z,
-                                 "dmp.1.beta_z": m.beta_z, "dmp.0.y_m": m.y_m["hip"],
-                                 "dmp.1.y_m": m.y_m["knee"], "sign.0": 1.0})
+    ctl = cpg.Controller.from_model(m, params={
+        "startup_duration": 0.0, "gait.r0": 1.0, "gait.adapt": False,
+        "gait.omega0": m.omega_demo, "dmp.0.y_m": m.y_m["hip"], "dmp.1.y_m": m.y_m["knee"],
+        "sign.0": 1.0})
+    d = ctl._def
+    assert cpg.from_scalar(d.dmp[1].alpha_z) == pytest.approx(m.alpha_z, rel=1e-6)
+    assert cpg.from_scalar(d.lwr.h) == pytest.approx(m.h, rel=1e-6)
     n = int(round(2 * m.period_s / 0.001))
     out = ctl.run(np.zeros((n, 4)), np.zeros((n, 4)), np.zeros((n, 2), bool), 0.001)
     # left knee (joint 1) on its limit cycle tracks the demonstration by phase
