@@ -13,9 +13,12 @@
 
 #include <math.h>
 
-#define CPG_DEMO_PERIOD 1.17   /* [s] */
-#define CPG_DEMO_SAMPLES 1170  /* one period at dt = 1 ms [-] */
-#define CPG_DEMO_DT 0.001      /* [s] */
+/* dt = 1/1024 s is exact in float and Q16.16, so time and phase grids agree in
+ * both builds; 1198 samples make the period 1.16992 s, the paper's 1.17 s to
+ * 0.007 %. */
+#define CPG_DEMO_DT (1.0 / 1024.0)                 /* [s] */
+#define CPG_DEMO_SAMPLES 1198                      /* one period [-] */
+#define CPG_DEMO_PERIOD (CPG_DEMO_SAMPLES * CPG_DEMO_DT) /* [s] */
 #define CPG_DEMO_HARMONICS 4
 
 /* a0, then (a_k, b_k) for k = 1..4: y = a0 + sum a_k cos(k phi) + b_k sin(k phi) [rad] */
@@ -40,7 +43,7 @@ static inline double cpg_demo_mean(int type)
     return cpg_demo_coef[type][0];
 }
 
-/* Frequency of the demo, 2 pi / 1.17 s [rad/s]. */
+/* Frequency of the demo, 2 pi / CPG_DEMO_PERIOD [rad/s]. */
 static inline double cpg_demo_omega(void)
 {
     return 6.283185307179586 / CPG_DEMO_PERIOD;
@@ -52,7 +55,7 @@ static cpg_scalar cpg_demo_r[CPG_DEMO_SAMPLES];
 static cpg_scalar cpg_demo_target[CPG_DEMO_SAMPLES];
 
 /* Teach the demo of `type` to lwr (learn on) with r = 1 and y_m = the demo
- * mean: cpg_dmp_teach over 3 periods at dt = 1 ms (z_demo reaches its periodic
+ * mean: cpg_dmp_teach over 3 periods at CPG_DEMO_DT (z_demo reaches its periodic
  * state within the first), with y_dot by forward difference, then either one
  * batch fit of the last period (rls_passes = 0) or rls_passes RLS passes over
  * it. dd is the DMP def (its target form is used; y_m is overridden).

@@ -7,14 +7,21 @@
 #include "cpg_test.h"
 
 #define NB 25
-#define DT 0.001
-#define T_TICKS 387 /* synthetic step time 0.387 s (paper's converged step) */
+#define DT (1.0 / 1024.0) /* exact in float and Q16.16 [s] */
+#define T_TICKS 396       /* synthetic step time 0.387 s (paper's converged step) */
 
-/* TOL_QD: PD torque against the hand computation, as in test_pd.c. */
+/* TOL_TAU: PD torque against the hand computation, as in test_pd.c.
+ * TOL_LSB: one rounding of an angle (float: 1e-6 rad covers a few ulp near 1;
+ * Q16.16: one LSB, 1.5e-5 rad). TOL_DERIV: a velocity through a few roundings
+ * (table cos, a product and a division by T: float 1e-5, Q16.16 4 LSB). */
 #if defined(CPG_FIXED_POINT)
 #define TOL_TAU 2e-4
+#define TOL_LSB 1.6e-5
+#define TOL_DERIV 6e-5
 #else
 #define TOL_TAU 2e-6
+#define TOL_LSB 1e-6
+#define TOL_DERIV 1e-5
 #endif
 
 static cpg_scalar storage[CPG_CONTROLLER_STORAGE_LEN(NB, 1)];
@@ -174,17 +181,17 @@ static int test_controller_startup(void)
     int switched = -1;
     for (int i = 0; i < 600 && switched < 0; ++i)
     {
-        in.contact[CPG_LEG_LEFT] = !(i >= 100 && i < 300); /* lift at 0.1 s, down at 0.3 s */
+        in.contact[CPG_LEG_LEFT] = !(i >= 100 && i < 300); /* lift at 0.1 s, down at 0.29 s */
         in.contact[CPG_LEG_RIGHT] = true;
         CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
         if (i == 0)
             for (int j = 0; j < CPG_JOINT_COUNT; ++j)
             {
-                CPG_ENSURE_NEAR(D(out.q_des[j]), q0[j], 1e-6); /* starts where it stands */
+                CPG_ENSURE_NEAR(D(out.q_des[j]), q0[j], TOL_LSB); /* starts where it stands */
                 /* minimum jerk starts at rest; the leading knee's lift bump
                  * lift sin(pi s) starts with velocity lift pi / T */
                 const double v0 = j == CPG_JOINT_L_KNEE ? 0.4 * 3.141592653589793 / 0.5 : 0.0;
-                CPG_ENSURE_NEAR(D(out.qd_des[j]), v0, 1e-5);
+                CPG_ENSURE_NEAR(D(out.qd_des[j]), v0, TOL_DERIV);
             }
         if (out.mode == CPG_MODE_WALK)
         {
@@ -193,8 +200,8 @@ static int test_controller_startup(void)
             CPG_ENSURE(ctl.gait.stance_leg == CPG_LEG_LEFT);
             /* reset to 0 / pi, then advanced by this tick */
             const double step = D(out.omega_hat) * DT;
-            CPG_ENSURE_NEAR(D(out.phi[CPG_JOINT_L_HIP]), step, 1e-5);
-            CPG_ENSURE_NEAR(D(out.phi[CPG_JOINT_R_KNEE]), 3.141592653589793 + step, 1e-5);
+            CPG_ENSURE_NEAR(D(out.phi[CPG_JOINT_L_HIP]), step, TOL_LSB);
+            CPG_ENSURE_NEAR(D(out.phi[CPG_JOINT_R_KNEE]), 3.141592653589793 + step, 2.0 * TOL_LSB);
         }
         else
         {
@@ -209,21 +216,22 @@ static int test_controller_startup(void)
     CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
     in.contact[0] = in.contact[1] = true;
     switched = -1;
-    for (int i = 0; i < 1200 && switched < 0; ++i)
+    for (int i = 0; i < 1200 && switched < 0; ++i) /* 1.17 s */
     {
         CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
         if (out.mode == CPG_MODE_WALK)
             switched = i;
-        else if (i >= 502) /* the move has ended (time accumulates in float: skip the boundary tick) */
+        else if (i >= 514) /* the move has ended at 0.5 s = 512 ticks (skip the boundary) */
             for (int j = 0; j < CPG_JOINT_COUNT; ++j)
             {
                 const int t = type_of(j);
                 const int ph = j < CPG_JOINT_R_HIP ? 0 : 1; /* left leads: left at phase 0 */
-                CPG_ENSURE_NEAR(D(out.q_des[j]), D(cpg_mul(d.sign[t], ctl.cycle_y[t][ph])), 1e-5);
-                CPG_ENSURE_NEAR(D(out.qd_des[j]), 0.0, 1e-5);
+                CPG_ENSURE_NEAR(D(out.q_des[j]), D(cpg_mul(d.sign[t], ctl.cycle_y[t][ph])),
+                                TOL_DERIV);
+                CPG_ENSURE_NEAR(D(out.qd_des[j]), 0.0, TOL_DERIV);
             }
     }
-    CPG_ENSURE(switched >= 999 && switched <= 1001);
+    CPG_ENSURE(switched == 1024); /* 0.5 + 0.5 s, exact at dt = 1/1024 s */
     return 0;
 }
 
@@ -535,7 +543,7 @@ static int run_hash(bool learn, uint64_t *hash)
         for (int j = 0; j < CPG_JOINT_COUNT; ++j)
         {
             in.q[j] = S(0.3 * sin(0.013 * (double)i + j));
-            in.qd[j] = S(0.3 * 0.013 * 1000.0 * cos(0.013 * (double)i + j));
+            in.qd[j] = S(0.3 * 0.013 / DT * cos(0.013 * (double)i + j));
         }
         CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
         h = fnv(h, out.torque, sizeof out.torque);

@@ -122,7 +122,7 @@ static int test_dmp_rollout_golden(void)
     long n = cpg_test_read("dmp_rollout.csv", buf, 16384);
     CPG_ENSURE(n > 0 && n % 3 == 0 && n / 3 <= 4 * NS);
     const size_t steps = (size_t)(n / 3);
-    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), steps, ybuf, ydbuf, pbuf));
+    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(1.0 / 1024.0), steps, ybuf, ydbuf, pbuf));
     double ey = 0.0, ed = 0.0;
     for (size_t i = 0; i < steps; ++i)
     {
@@ -154,11 +154,12 @@ static int test_dmp_teach_golden(void)
         d.target = form ? CPG_DMP_TARGET_EQ8 : CPG_DMP_TARGET_EXACT;
         cpg_dmp dmp;
         CPG_ENSURE_OK(cpg_dmp_init(&dmp, &d, &lwr));
-        const cpg_scalar omega = S(6.283185307179586 / 1.17);
+        const cpg_scalar omega = S(6.283185307179586 / 1.17); /* as golden.py */
         for (long i = 0; i < n / 4; ++i)
         {
             cpg_scalar f;
-            CPG_ENSURE_OK(cpg_dmp_teach(&dmp, S(buf[4 * i]), S(buf[4 * i + 1]), omega, S(0.001), &f));
+            CPG_ENSURE_OK(
+                cpg_dmp_teach(&dmp, S(buf[4 * i]), S(buf[4 * i + 1]), omega, S(1.0 / 1024.0), &f));
             CPG_ENSURE_NEAR(D(f), buf[4 * i + 2 + form], TOL_TEACH);
             CPG_ENSURE(dmp.y == S(buf[4 * i]) && dmp.f == f);
         }
@@ -187,15 +188,15 @@ static int test_dmp_time_scaling(void)
     cpg_dmp dmp;
     cpg_osc osc;
 
-    /* (a) omega 5 at dt 2 ms vs omega 10 at dt 1 ms */
+    /* (a) omega 5 at 2 dt vs omega 10 at dt */
     CPG_ENSURE_OK(cpg_dmp_init(&dmp, &d, &lwr));
     if (init_osc(&osc, 5.0, 1.0, 0.0))
         return 1;
-    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.002), 2000, y1, yd1, NULL));
+    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(2.0 * CPG_DEMO_DT), 2000, y1, yd1, NULL));
     CPG_ENSURE_OK(cpg_dmp_init(&dmp, &d, &lwr));
     if (init_osc(&osc, 10.0, 1.0, 0.0))
         return 1;
-    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), 2000, ybuf, ydbuf, NULL));
+    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(CPG_DEMO_DT), 2000, ybuf, ydbuf, NULL));
 #if !defined(CPG_FIXED_POINT)
     for (int i = 0; i < 2000; ++i)
     {
@@ -208,20 +209,20 @@ static int test_dmp_time_scaling(void)
     CPG_ENSURE_OK(cpg_dmp_init(&dmp, &d, &lwr));
     if (init_osc(&osc, 5.0, 1.0, 0.0))
         return 1;
-    const int n5 = 3 * 1257; /* 3 periods of 1.2566 s */
-    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), (size_t)n5, y1, yd1, pbuf));
+    const int n5 = 3 * 1287; /* 3 periods of 1.2566 s at 1/1024 s */
+    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(CPG_DEMO_DT), (size_t)n5, y1, yd1, pbuf));
     static cpg_scalar p1[4 * NS];
     memcpy(p1, pbuf, sizeof p1);
     CPG_ENSURE_OK(cpg_dmp_init(&dmp, &d, &lwr));
     if (init_osc(&osc, 10.0, 1.0, 0.0))
         return 1;
-    const int n10 = 3 * 629;
-    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), (size_t)n10, ybuf, ydbuf, pbuf));
+    const int n10 = 3 * 644;
+    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(CPG_DEMO_DT), (size_t)n10, ybuf, ydbuf, pbuf));
     double max_dy = 0.0, max_rel_v = 0.0, max_v = 0.0;
-    for (int i = 2 * 629; i < n10 - 1; ++i)
+    for (int i = 2 * 644; i < n10 - 1; ++i)
     {
         /* find the omega = 5 sample bracketing this phase in its 3rd period */
-        for (int j = 2 * 1257; j < n5 - 1; ++j)
+        for (int j = 2 * 1287; j < n5 - 1; ++j)
         {
             double a = D(p1[j]), b = D(p1[j + 1]), p = D(pbuf[i]);
             if (b > a && p >= a && p < b)
@@ -272,7 +273,7 @@ static int test_dmp_amplitude_offset(void)
     CPG_ENSURE_OK(cpg_dmp_init(&dmp, &d, &lwr));
     if (init_osc(&osc, omega, 1.0, 0.0))
         return 1;
-    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), 2 * NS, y_r1, NULL, NULL));
+    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(CPG_DEMO_DT), 2 * NS, y_r1, NULL, NULL));
     /* scaled run */
     const double r0 = 0.7, y_m = 0.35;
     d.y_m = S(y_m);
@@ -280,7 +281,7 @@ static int test_dmp_amplitude_offset(void)
     CPG_ENSURE_OK(cpg_dmp_init(&dmp, &d, &lwr));
     if (init_osc(&osc, omega, r0, 0.0))
         return 1;
-    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), 2 * NS, ybuf, NULL, NULL));
+    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(CPG_DEMO_DT), 2 * NS, ybuf, NULL, NULL));
     double rms1, max1, rms2, max2;
     demo_error(type, y_r1 + NS, mean, 1.0, &rms1, &max1);
     demo_error(type, ybuf + NS, y_m, r0, &rms2, &max2);
@@ -313,7 +314,7 @@ static int test_dmp_limit_cycle(void)
     CPG_ENSURE_OK(cpg_dmp_init(&dmp, &d, &lwr));
     if (init_osc(&osc, omega, 1.0, 0.0))
         return 1;
-    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), 2 * NS, ref, NULL, NULL));
+    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(CPG_DEMO_DT), 2 * NS, ref, NULL, NULL));
     const double starts[4][2] = {{1.0, -2.0}, {-0.5, 3.0}, {0.0, 0.0}, {2.0, 10.0}};
     for (int s = 0; s < 4; ++s)
     {
@@ -321,7 +322,7 @@ static int test_dmp_limit_cycle(void)
         CPG_ENSURE_OK(cpg_dmp_set_state(&dmp, S(starts[s][0]), S(starts[s][1])));
         if (init_osc(&osc, omega, 1.0, 0.0))
             return 1;
-        CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), 2 * NS, ybuf, NULL, NULL));
+        CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(CPG_DEMO_DT), 2 * NS, ybuf, NULL, NULL));
         CPG_ENSURE(fabs(D(ybuf[0]) - D(ref[0])) > 0.05); /* it did start elsewhere */
         for (int i = NS; i < 2 * NS; ++i)
             CPG_ENSURE_NEAR(D(ybuf[i]), D(ref[i]), TOL_CYCLE);
@@ -357,7 +358,7 @@ static int test_dmp_reproduction(void)
             if (init_osc(&osc, cpg_demo_omega(), 1.0, 0.0))
                 return 1;
             /* two periods: the second is free of any start transient */
-            CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), 2 * NS, ybuf, NULL, NULL));
+            CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(CPG_DEMO_DT), 2 * NS, ybuf, NULL, NULL));
             double mx;
             demo_error(type, ybuf + NS, cpg_demo_mean(type), 1.0, &rms[mode], &mx);
         }
@@ -381,7 +382,7 @@ static int test_dmp_bad_inputs(void)
     CPG_ENSURE_OK(cpg_dmp_init(&dmp, &d, &lwr));
     if (init_osc(&osc, 6.0, 1.0, 0.0))
         return 1;
-    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(0.001), 10, NULL, NULL, NULL));
+    CPG_ENSURE_OK(cpg_dmp_run(&dmp, &osc, S(CPG_DEMO_DT), 10, NULL, NULL, NULL));
     const size_t sz = sizeof dmp;
     cpg_scalar f = S(0.0);
 
@@ -401,24 +402,24 @@ static int test_dmp_bad_inputs(void)
     bad.target = (cpg_dmp_target)2;
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_init(&dmp, &bad, &lwr), CPG_ERR_ARG);
 
-    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_step(NULL, &osc, S(0.001)), CPG_ERR_ARG);
-    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_step(&dmp, NULL, S(0.001)), CPG_ERR_ARG);
+    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_step(NULL, &osc, S(CPG_DEMO_DT)), CPG_ERR_ARG);
+    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_step(&dmp, NULL, S(CPG_DEMO_DT)), CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_step(&dmp, &osc, S(0.0)), CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_step(&dmp, &osc, S(-0.001)), CPG_ERR_ARG);
-    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_teach(NULL, S(0), S(0), S(5), S(0.001), &f),
+    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_teach(NULL, S(0), S(0), S(5), S(CPG_DEMO_DT), &f),
                                 CPG_ERR_ARG);
-    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), S(0.001), NULL),
+    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), S(CPG_DEMO_DT), NULL),
                                 CPG_ERR_ARG);
-    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(0), S(0.001), &f),
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(0), S(CPG_DEMO_DT), &f),
                          CPG_ERR_ARG);
-    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(-5), S(0.001), &f),
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(-5), S(CPG_DEMO_DT), &f),
                          CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), S(0.0), &f), CPG_ERR_ARG);
     CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_set_state(NULL, S(0), S(0)), CPG_ERR_ARG);
     CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_set_offset(NULL, S(0)), CPG_ERR_ARG);
-    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_run(NULL, &osc, S(0.001), 5, ybuf, NULL, NULL),
+    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_run(NULL, &osc, S(CPG_DEMO_DT), 5, ybuf, NULL, NULL),
                                 CPG_ERR_ARG);
-    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_run(&dmp, NULL, S(0.001), 5, ybuf, NULL, NULL),
+    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_run(&dmp, NULL, S(CPG_DEMO_DT), 5, ybuf, NULL, NULL),
                                 CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&osc, sizeof osc, cpg_dmp_run(&dmp, &osc, S(0.0), 5, ybuf, NULL, NULL),
                          CPG_ERR_ARG);
@@ -437,11 +438,11 @@ static int test_dmp_bad_inputs(void)
     }
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_step(&dmp, &osc, nan), CPG_ERR_NUMERIC);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_step(&dmp, &osc, inf), CPG_ERR_NUMERIC);
-    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, nan, S(0), S(5), S(0.001), &f),
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, nan, S(0), S(5), S(CPG_DEMO_DT), &f),
                          CPG_ERR_NUMERIC);
-    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), inf, S(5), S(0.001), &f),
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), inf, S(5), S(CPG_DEMO_DT), &f),
                          CPG_ERR_NUMERIC);
-    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), nan, S(0.001), &f),
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), nan, S(CPG_DEMO_DT), &f),
                          CPG_ERR_NUMERIC);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), inf, &f),
                          CPG_ERR_NUMERIC);
@@ -453,10 +454,10 @@ static int test_dmp_bad_inputs(void)
     /* an oscillator with a non-finite phase is a numeric error of the step */
     cpg_osc bad_osc = osc;
     bad_osc.phi = nan;
-    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_step(&dmp, &bad_osc, S(0.001)), CPG_ERR_NUMERIC);
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_step(&dmp, &bad_osc, S(CPG_DEMO_DT)), CPG_ERR_NUMERIC);
     /* a state that would overflow: the step fails and keeps the old state */
     CPG_ENSURE_OK(cpg_dmp_set_state(&dmp, S(3e38), S(0.0)));
-    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_step(&dmp, &osc, S(0.001)), CPG_ERR_NUMERIC);
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_step(&dmp, &osc, S(CPG_DEMO_DT)), CPG_ERR_NUMERIC);
 #endif
     return 0;
 }

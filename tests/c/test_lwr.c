@@ -27,16 +27,28 @@
 #define TOL_PSI_ABS 2e-3
 #define TOL_F 3e-3
 #define TOL_W_BATCH 2e-2
+#define TOL_P_BOUND 3e-5
 #else
 #define TOL_PSI 1e-5
 #define TOL_PSI_REL 2e-5
 #define TOL_PSI_ABS 1e-9 /* psi ~ 1e-30 rounds to 0 in the reference's file */
 #define TOL_F 2e-5
 #define TOL_W_BATCH 2e-4
+#define TOL_P_BOUND 1e-6
 #endif
 
 static double buf[MAXN * 4];
 static cpg_scalar storage[CPG_LWR_STORAGE_LEN(CPG_LWR_MAX_BASIS, 1) + 8];
+
+/* Value of a stored P_k entry: lwr.h keeps P in Q7.24 in the fixed build. */
+static double PV(cpg_scalar raw)
+{
+#if defined(CPG_FIXED_POINT)
+    return (double)raw / 16777216.0;
+#else
+    return (double)raw;
+#endif
+}
 
 static int init_lwr(cpg_lwr *lwr, cpg_lwr_def *d)
 {
@@ -75,7 +87,8 @@ static int test_lwr_defaults(void)
     for (int k = 0; k < NB; ++k)
     {
         CPG_ENSURE(lwr.w[2 * k] == S(0.0) && lwr.w[2 * k + 1] == S(0.0));
-        CPG_ENSURE(lwr.P[3 * k] == d.p0 && lwr.P[3 * k + 1] == S(0.0) && lwr.P[3 * k + 2] == d.p0);
+        CPG_ENSURE(PV(lwr.P[3 * k]) == D(d.p0) && lwr.P[3 * k + 1] == 0 &&
+                   PV(lwr.P[3 * k + 2]) == D(d.p0));
     }
     return 0;
 }
@@ -222,8 +235,8 @@ static int test_lwr_batch_golden(void)
     for (int k = 0; k < NB; ++k)
     {
         const cpg_scalar *p = lwr.P + 3 * k;
-        CPG_ENSURE(D(p[0]) > 0.0 && D(p[2]) > 0.0 && D(p[0]) * D(p[2]) > D(p[1]) * D(p[1]));
-        CPG_ENSURE(D(p[0]) <= 1e4 && D(p[2]) <= 1e4);
+        CPG_ENSURE(PV(p[0]) > 0.0 && PV(p[2]) > 0.0 && PV(p[0]) * PV(p[2]) > PV(p[1]) * PV(p[1]));
+        CPG_ENSURE(PV(p[0]) <= D(d.p0) && PV(p[2]) <= D(d.p0));
     }
     return 0;
 }
@@ -293,9 +306,11 @@ static int test_lwr_p_bounded(void)
         CPG_ENSURE_OK(cpg_lwr_update(&lwr, S(1.0), S(1.0), S(0.3)));
     for (int k = 0; k < NB; ++k)
     {
-        const double p00 = D(lwr.P[3 * k]), p01 = D(lwr.P[3 * k + 1]), p11 = D(lwr.P[3 * k + 2]);
+        const double p00 = PV(lwr.P[3 * k]), p01 = PV(lwr.P[3 * k + 1]), p11 = PV(lwr.P[3 * k + 2]);
         CPG_ENSURE(p00 > 0.0 && p11 > 0.0 && p00 * p11 - p01 * p01 > 0.0);
-        CPG_ENSURE(p00 <= 100.0 * (1.0 + 1e-6) && p11 <= 100.0 * (1.0 + 1e-6));
+        /* the rescale to p0 rounds once (float: 1e-6 relative; Q16.16: the
+         * Q16 ratio p0/max, 1 LSB = 1.5e-5 relative) */
+        CPG_ENSURE_NEAR(fmax(p00, p11), fmin(fmax(p00, p11), 100.0), 100.0 * TOL_P_BOUND);
     }
     /* the fit at the excited point is right */
     cpg_scalar f;
@@ -320,7 +335,7 @@ static int test_lwr_update_gate(void)
     for (int k = 0; k < NB; ++k)
     {
         const bool changed = lwr.w[2 * k] != S(0.0) || lwr.w[2 * k + 1] != S(0.0) ||
-                             lwr.P[3 * k] != d.p0 || lwr.P[3 * k + 2] != d.p0;
+                             PV(lwr.P[3 * k]) != D(d.p0) || PV(lwr.P[3 * k + 2]) != D(d.p0);
         if (psi[k] >= d.psi_min)
         {
             ++active;

@@ -12,7 +12,7 @@
 #if defined(CPG_FIXED_POINT)
 #define TOL_PHASE_PER_STEP 1.6e-5
 #define TOL_OMEGA_ULP 4.6e-5
-#define TOL_R 2e-4
+#define TOL_R 1e-3 /* 0.5 LSB per step, decaying at mu omega dt = 0.01: <= 50 LSB */
 #else
 #define TOL_PHASE_PER_STEP 2.5e-7
 #define TOL_OMEGA_ULP 4e-6
@@ -69,7 +69,7 @@ static int test_osc_amplitude_convergence(void)
     d.mu = S(2.0);
     cpg_osc o;
     CPG_ENSURE_OK(cpg_osc_init(&o, &d));
-    const double a = 1.0 - D(d.mu) * D(d.omega) * 0.001;
+    const double a = 1.0 - D(d.mu) * D(d.omega) * D(S(0.001)); /* the representable dt */
     for (int i = 1; i <= 1000; ++i)
     {
         CPG_ENSURE_OK(cpg_osc_step(&o, S(0.001)));
@@ -93,7 +93,7 @@ static int test_osc_amplitude_convergence(void)
  * (eq 13) and both run at omega* = (K2 w1 + K1 w2)/(K1 + K2) (eq 14). */
 static int test_osc_coupled_phase_fixed_point(void)
 {
-    const double w1 = 5.0, w2 = 8.0, K1 = 2.0, K2 = 3.0, dt = 0.001;
+    const double w1 = 5.0, w2 = 8.0, K1 = 2.0, K2 = 3.0, dt = D(S(0.001)); /* representable */
     const double psi_star = (w2 - w1) / (K1 + K2);             /* 0.6 rad */
     const double omega_star = (K2 * w1 + K1 * w2) / (K1 + K2); /* 6.2 rad/s */
     cpg_osc_def d = cpg_osc_default_def();
@@ -119,9 +119,11 @@ static int test_osc_coupled_phase_fixed_point(void)
     }
     /* psi relaxes at rate K1 + K2 = 5 1/s: after 10 s it sits at psi* up to the
      * phase rounding of the steps (PHASE_PER_STEP) amplified by 1/((K1+K2) dt) */
-    CPG_ENSURE_NEAR(psi, psi_star, TOL_PHASE_PER_STEP / ((K1 + K2) * dt) + 1e-5);
-    /* the coupled frequency, from 5 s of accumulated phase */
-    CPG_ENSURE_NEAR(unwrapped1 / (n_avg * dt), omega_star, 1e-3);
+    const double tol_psi = TOL_PHASE_PER_STEP / ((K1 + K2) * dt) + 1e-5;
+    CPG_ENSURE_NEAR(psi, psi_star, tol_psi);
+    /* the coupled frequency, from 5 s of accumulated phase: omega1 + K1 psi,
+     * so psi's tolerance times K1, plus 1e-4 for the finite averaging window */
+    CPG_ENSURE_NEAR(unwrapped1 / (n_avg * dt), omega_star, K1 * tol_psi + 1e-4);
     /* the printed eq (12) agrees: psi_dot = (w2 - w1) - (K1 + K2) psi = 0 at psi* */
     CPG_ENSURE_NEAR((w2 - w1) - (K1 + K2) * psi_star, 0.0, 1e-12);
     return 0;

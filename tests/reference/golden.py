@@ -160,23 +160,23 @@ def main():
     write("batch_weights.csv", [batch_fit(phi, r, tgt)],
           "2N weights [rad]: batch WLS of batch_data.csv, psi >= 1e-3, prior I/1e4")
 
-    dt = float(np.float32(0.001))
+    dt = 1.0 / 1024.0  # exact in float32 and Q16.16
     par = dict(n=2000, dt=dt, omega=float(np.float32(6.0)), alpha=25.0, beta=6.25,
                y_m=float(np.float32(0.2)), y0=float(np.float32(0.5)), z0=float(np.float32(-0.3)),
                r_init=float(np.float32(0.5)), r0=1.0, mu=1.0, phi0=float(np.float32(1.0)))
     write("dmp_rollout.csv", dmp_rollout(w, **par),
-          "y [rad], ydot [rad/s], phi [rad] after each step; weights.csv, dt = 0.001 s,\n"
+          "y [rad], ydot [rad/s], phi [rad] after each step; weights.csv, dt = 1/1024 s,\n"
           "omega = 6 rad/s, alpha_z = 25, beta_z = 6.25, y_m = 0.2, y0 = 0.5, z0 = -0.3,\n"
           "r(0) = 0.5, r0 = 1, mu = 1, phi(0) = 1 rad")
 
     omega = float(np.float32(TWO_PI / 1.17))
-    n = np.arange(2 * 1170 + 1)
-    yk = f32(demo_knee(TWO_PI * n / 1170.0))
+    n = np.arange(2 * 1198 + 1)
+    yk = f32(demo_knee(TWO_PI * n / 1198.0))
     yd = f32((yk[1:] - yk[:-1]) / dt)
     y_m = float(np.float32(0.344))
     write("dmp_teach.csv", dmp_teach(yk[:-1], yd, omega, dt, 25.0, 6.25, y_m),
           "y_demo [rad], ydot_demo [rad/s], f_exact [rad], f_eq8 [rad]: knee demo, 2 periods,\n"
-          "omega = 2pi/1.17 rad/s, dt = 0.001 s, alpha_z = 25, beta_z = 6.25, y_m = 0.344, z(0) = 0")
+          "omega = 2pi/1.17 rad/s, dt = 1/1024 s, alpha_z = 25, beta_z = 6.25, y_m = 0.344, z(0) = 0")
 
     ticks = [396, 430, 350, 396, 512, 300, 396, 396, 410, 380, 396, 396]
     rows = [[K, *eq19(4.78, K, ticks, 1.0 / 1024.0)] for K in (0.2, 0.5, 0.8)]
