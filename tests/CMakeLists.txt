@@ -1,7 +1,7 @@
 # libcpg C tests: one executable per module, each built against the float
 # library and (CPG_TEST_Q16=ON) against a Q16.16 copy, registered as
 # <module>.float and <module>.q16; plus the no_alloc check of the real libcpg.a.
-option(CPG_TEST_Q16 "Also build and run every C test against a Q16.16 copy of libcpg" OFF)
+option(CPG_TEST_Q16 "Also build and run every C test against a Q16.16 copy of libcpg" ON)
 
 set(CPG_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 

@@ -63,8 +63,8 @@ static cpg_status controller_find_cycle(const cpg_controller *ctl, int type, con
     cpg_osc osc;
     cpg_osc_def od = cpg_osc_default_def();
     od.omega = CPG_S(1.0);
-    od.r0 = ctl->def.gait.r0;
-    od.r_init = ctl->def.gait.r0;
+    od.r0 = ctl->gait.def.r0;
+    od.r_init = ctl->gait.def.r0;
     cpg_status s = cpg_osc_init(&osc, &od);
     if (s == CPG_OK)
     {
@@ -81,9 +81,21 @@ static cpg_status controller_find_cycle(const cpg_controller *ctl, int type, con
             y_pi = dmp.y;
             z_pi = dmp.z;
         }
+#if defined(CPG_FIXED_POINT)
+        /* 2pi / CYCLE_STEPS is not a whole number of LSBs: place each grid
+         * phase to the nearest LSB and step by the difference, so that a
+         * period is exactly 2pi and the cycle matches the float build's */
+        const cpg_scalar phi_next = cpg_div(
+            cpg_mul(cpg_from_int(i % CYCLE_STEPS + 1), CPG_TWO_PI), cpg_from_int(CYCLE_STEPS));
+        osc.phi = cpg_div(cpg_mul(cpg_from_int(i % CYCLE_STEPS), CPG_TWO_PI),
+                          cpg_from_int(CYCLE_STEPS));
+        s = cpg_dmp_step(&dmp, &osc, cpg_sub(phi_next, osc.phi));
+        (void)dphi;
+#else
         /* exact phase on the grid, so period ends land on phase 0 */
         osc.phi = cpg_mul(cpg_from_int(i % CYCLE_STEPS), dphi);
         s = cpg_dmp_step(&dmp, &osc, dphi);
+#endif
     }
     if (s == CPG_OK)
     {
@@ -130,7 +142,18 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     /* Build into a local copy so a failing def leaves *ctl untouched. */
     cpg_controller c;
     memset(&c, 0, sizeof c);
-    c.def = *def;
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        c.def.dmp[t] = def->dmp[t];
+        c.def.sign[t] = def->sign[t];
+    }
+    c.def.startup_duration = def->startup_duration;
+    c.def.startup_knee_lift = def->startup_knee_lift;
+    c.def.startup_timeout = def->startup_timeout;
+    c.def.startup_leg = def->startup_leg;
+    c.def.q_limit = def->q_limit;
+    c.def.dt_max = def->dt_max;
+    c.def.learn = def->lwr.learn;
     cpg_status s = cpg_gait_init(&c.gait, &def->gait);
     for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
         s = cpg_pd_init(&c.pd[t], &def->pd[t]);
@@ -149,8 +172,6 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     }
     if (s != CPG_OK)
         return s;
-    c.def.weights[0] = NULL; /* not kept: the weights live in storage now */
-    c.def.weights[1] = NULL;
     *ctl = c;
     cpg_controller_reset(ctl);
     return CPG_OK;
@@ -169,8 +190,10 @@ void cpg_controller_reset(cpg_controller *ctl)
         dd.y0 = ctl->cycle_y[t][ph];
         dd.z0 = ctl->cycle_z[t][ph];
         (void)cpg_dmp_init(&ctl->dmp[j], &dd, &ctl->lwr[t]);
-        (void)cpg_dmp_init(&ctl->teacher[j], &dd, &ctl->lwr[t]);
-        (void)cpg_pd_init(&ctl->pd[j], &ctl->def.pd[t]);
+        ctl->teach_z[j] = dd.z0;
+        /* pd[0] and pd[1] (L hip, L knee) hold the hip and knee gains since init */
+        const cpg_pd_def pd = ctl->pd[t].def;
+        (void)cpg_pd_init(&ctl->pd[j], &pd);
         ctl->q_start[j] = CPG_S(0.0);
     }
     ctl->time = CPG_S(0.0);
@@ -201,7 +224,7 @@ static void controller_enter_walk(cpg_controller *ctl, int leg)
         const int t = type_of(j);
         const int ph = leg_of(j) == leg ? 0 : 1;
         (void)cpg_dmp_set_state(&ctl->dmp[j], ctl->cycle_y[t][ph], ctl->cycle_z[t][ph]);
-        (void)cpg_dmp_set_state(&ctl->teacher[j], ctl->cycle_y[t][ph], ctl->cycle_z[t][ph]);
+        ctl->teach_z[j] = ctl->cycle_z[t][ph];
     }
     ctl->mode = CPG_MODE_WALK;
 }
@@ -210,7 +233,7 @@ static void controller_enter_walk(cpg_controller *ctl, int leg)
  * CPG should take over (touchdown of the lifted leading foot, or timeout). */
 static bool controller_startup(cpg_controller *ctl, const cpg_sensors *in, cpg_output *out)
 {
-    const cpg_controller_def *d = &ctl->def;
+    const cpg_controller_kept *d = &ctl->def;
     const int lead = d->startup_leg;
     const cpg_scalar T = d->startup_duration;
     const cpg_scalar s = cpg_clamp(cpg_div(ctl->time, T), CPG_S(0.0), CPG_S(1.0));
@@ -291,13 +314,17 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
             s = cpg_dmp_step(&ctl->dmp[j], &ctl->gait.osc[j], dt);
             out->q_des[j] = cpg_mul(sign, ctl->dmp[j].y);
             out->qd_des[j] = cpg_mul(sign, ctl->dmp[j].ydot);
-            if (s == CPG_OK && ctl->def.lwr.learn)
+            if (s == CPG_OK && ctl->def.learn)
             {
                 /* kinesthetic teaching: the measured motion is the demonstration */
+                /* the teacher is the joint's DMP (same def and offset) with its own z */
                 cpg_scalar f_target;
-                s = cpg_dmp_teach(&ctl->teacher[j], cpg_mul(sign, sensors->q[j]),
+                cpg_dmp teacher = ctl->dmp[j];
+                teacher.z = ctl->teach_z[j];
+                s = cpg_dmp_teach(&teacher, cpg_mul(sign, sensors->q[j]),
                                   cpg_mul(sign, sensors->qd[j]), ctl->gait.omega_hat, dt,
                                   &f_target);
+                ctl->teach_z[j] = teacher.z;
                 if (s == CPG_OK)
                     s = cpg_lwr_update(&ctl->lwr[t], ctl->gait.osc[j].phi, ctl->gait.osc[j].r,
                                        f_target);

@@ -36,6 +36,9 @@ void cpg_osc_reset(cpg_osc *osc)
     osc->omega = osc->def.omega;
     osc->r0 = osc->def.r0;
     osc->mu = osc->def.mu;
+#if defined(CPG_FIXED_POINT)
+    osc->phi_sub = 0x8000u; /* half an LSB: the carried phase is rounded, not floored */
+#endif
 }
 
 cpg_status cpg_osc_step(cpg_osc *osc, cpg_scalar dt)
@@ -48,7 +51,14 @@ cpg_status cpg_osc_step(cpg_osc *osc, cpg_scalar dt)
     cpg_scalar w_dt = cpg_mul(osc->omega, dt);
     /* tau r_dot = -mu (r - r0)  ->  r_dot = -omega mu (r - r0) */
     osc->r = cpg_sub(osc->r, cpg_mul(cpg_mul(w_dt, osc->mu), cpg_sub(osc->r, osc->r0)));
+#if defined(CPG_FIXED_POINT)
+    /* exact omega dt in Q32; the part below one LSB is carried to the next step */
+    const int64_t w_dt32 = cpg_mul_wide(osc->omega, dt) + (int64_t)osc->phi_sub;
+    osc->phi_sub = (uint32_t)(w_dt32 & 0xFFFF);
+    osc->phi = cpg_wrap_2pi(cpg_add(osc->phi, cpg_sat64(w_dt32 >> 16)));
+#else
     osc->phi = cpg_wrap_2pi(cpg_add(osc->phi, w_dt));
+#endif
     return CPG_OK;
 }
 

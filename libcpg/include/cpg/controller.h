@@ -109,12 +109,27 @@ typedef struct cpg_controller_def
     uint32_t internal_cookie;                   ///< Set by cpg_controller_default_def(); do not touch.
 } cpg_controller_def;
 
+/// The part of the def the controller keeps after init (the gait, lwr and pd
+/// defs live on in the modules, the weights in storage). Internal.
+typedef struct cpg_controller_kept
+{
+    cpg_dmp_def dmp[CPG_TYPE_COUNT];   ///< Transformation systems (y0, z0 as given).
+    cpg_scalar sign[CPG_TYPE_COUNT];   ///< Robot sign per joint type [-].
+    cpg_scalar startup_duration;       ///< [s]
+    cpg_scalar startup_knee_lift;      ///< [rad]
+    cpg_scalar startup_timeout;        ///< [s]
+    int startup_leg;                   ///< cpg_leg.
+    cpg_scalar q_limit;                ///< [rad]
+    cpg_scalar dt_max;                 ///< [s]
+    bool learn;                        ///< On-line learning.
+} cpg_controller_kept;
+
 /// The controller. Read the documented fields only.
 typedef struct cpg_controller
 {
     cpg_lwr lwr[CPG_TYPE_COUNT];        ///< Regressors (hip, knee).
     cpg_dmp dmp[CPG_JOINT_COUNT];       ///< One DMP per joint.
-    cpg_dmp teacher[CPG_JOINT_COUNT];   ///< Teaching state per joint (learn mode).
+    cpg_scalar teach_z[CPG_JOINT_COUNT]; ///< Teaching state z per joint (learn mode) [rad].
     cpg_gait gait;                      ///< The network.
     cpg_pd pd[CPG_JOINT_COUNT];         ///< One tracker per joint.
     cpg_scalar cycle_y[CPG_TYPE_COUNT][2]; ///< Limit-cycle y at phase 0 and pi [rad].
@@ -124,7 +139,7 @@ typedef struct cpg_controller
     int mode;                           ///< cpg_mode.
     bool started;                       ///< First tick seen.
     bool lead_lifted;                   ///< Start-up: leading foot has left the ground.
-    cpg_controller_def def;             ///< Copy of the def (weights pointers not used after init).
+    cpg_controller_kept def;            ///< What init keeps of the def.
 } cpg_controller;
 
 /// Storage length in cpg_scalar elements (0 if n_basis is out of range).

@@ -20,7 +20,9 @@
 /// | phi0      | 0       | rad     |
 ///
 /// Fixed-point behavior: phi in [0, 2pi), omega up to 32767 rad/s, r up to
-/// 32767; Euler steps of dt = 1 ms are exact to one LSB (1.5e-5) per step.
+/// 32767. The phase step omega dt is carried with 32 fractional bits
+/// (phi_sub), so the phase does not drift by the rounding of omega dt (up to
+/// 1/2 LSB per step, 4e-3 rad over a 0.5 s step otherwise).
 #ifndef CPG_OSC_H
 #define CPG_OSC_H
 
@@ -45,6 +47,9 @@ typedef struct cpg_osc
     cpg_scalar omega; ///< Frequency [rad/s].
     cpg_scalar r0;    ///< Target amplitude [-].
     cpg_scalar mu;    ///< Amplitude gain [-].
+#if defined(CPG_FIXED_POINT)
+    uint32_t phi_sub; ///< Phase below one LSB, carried between steps [2^-32 rad].
+#endif
     cpg_osc_def def;  ///< Copy of the def (for reset).
 } cpg_osc;
 
