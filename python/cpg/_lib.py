@@ -66,7 +66,8 @@ def to_scalar(x: ArrayLike) -> Any:
     if IS_FIXED_POINT:
         if not np.all(np.isfinite(a)):
             raise ValueError("non-finite value cannot be converted to Q16.16")
-        raw = np.clip(np.rint(a * _ONE), -_INT32_MAX, _INT32_MAX).astype(np.int32)
+        with np.errstate(over="ignore"):  # huge values saturate, as in C
+            raw = np.clip(np.rint(a * _ONE), -_INT32_MAX, _INT32_MAX).astype(np.int32)
         return int(raw) if raw.ndim == 0 else np.ascontiguousarray(raw)
     if a.ndim == 0:
         return float(a)

@@ -54,7 +54,7 @@ def _apply(struct: Any, params: Dict[str, Any]) -> None:
 
 def _out_dict(a: np.ndarray) -> Dict[str, np.ndarray]:
     res: Dict[str, np.ndarray] = {}
-    for name in OUTPUT_DTYPE.names:
+    for name in OUTPUT_DTYPE.names or ():
         v = a[name]
         res[name] = from_scalar(v) if (name in _SCALAR_OUT or name in ("omega_hat", "t_step",
                                                                        "phi_before")) else v.copy()
@@ -85,7 +85,7 @@ class Controller:
         set_fields(d.lwr, "lwr.", lw)
         _apply(d, dict(params or {}))
         n = int(d.lwr.n_basis)
-        self._w = []
+        self._w: list = []  # keeps the converted weight arrays alive during init
         for t, w in ((HIP, weights_hip), (KNEE, weights_knee)):
             if w is None:
                 d.weights[t] = ffi.NULL

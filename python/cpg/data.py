@@ -122,9 +122,9 @@ def read_recording(path: Union[str, Path], period_s: Optional[float] = None) -> 
     names = [c.strip() for c in header.split(",")]
     if len(set(names)) != len(names):
         raise _fail(path, f"duplicate column names in header {names}")
-    for col in ("hip_deg", "knee_deg"):
-        if col not in names:
-            raise _fail(path, f"missing column {col!r} (header line {header_line}: {names})")
+    for required in ("hip_deg", "knee_deg"):
+        if required not in names:
+            raise _fail(path, f"missing column {required!r} (header line {header_line}: {names})")
     if "time_s" not in names and "percent_cycle" not in names:
         raise _fail(path, f"missing time column: need 'time_s' or 'percent_cycle' "
                           f"(header line {header_line}: {names})")

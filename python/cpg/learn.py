@@ -159,6 +159,7 @@ def _teach(dmp: Dmp, y: np.ndarray, ydot: np.ndarray, omega: float, dt: float,
             targets.append(out[0])
     else:
         lc = lwr._c
+        assert phi is not None, "the RLS learner needs the phases"
         ps = to_scalar(phi).tolist()
         one = to_scalar(1.0)
         for k in range(start, n):

@@ -6,7 +6,7 @@ import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, Union
+from typing import Any, Dict, Union
 
 import numpy as np
 
@@ -109,8 +109,8 @@ class Model:
                 raise fail(1, f"unsupported model version {m.group(1)!r} "
                               f"(this reader reads version {VERSION})")
             raise fail(1, f"not a libcpg model file (first line must be '{MAGIC} {VERSION}')")
-        vals: Dict[str, object] = {}
-        joints: Dict[str, tuple] = {}
+        vals: Dict[str, Any] = {}
+        joints: Dict[str, Any] = {}
         ended = False
         for lineno, raw in enumerate(lines[1:], start=2):
             line = raw.rstrip("\r")
@@ -160,19 +160,19 @@ class Model:
                                                         if j not in joints]
         if missing:
             raise ValueError(f"{where}: missing key(s): {', '.join(missing)}")
-        n = int(vals["n_basis"])  # type: ignore[arg-type]
+        n = int(vals["n_basis"])
         for j, (lineno, _, w) in joints.items():
             if w.size != 2 * n:
                 raise fail(lineno, f"joint {j}: {w.size} weights, expected 2 N = {2 * n}")
         model = Model(source=str(vals["source"]), learner=str(vals["learner"]),
-                      period_s=float(vals["period_s"]),  # type: ignore[arg-type]
-                      alpha_z=float(vals["alpha_z"]),  # type: ignore[arg-type]
-                      beta_z=float(vals["beta_z"]),  # type: ignore[arg-type]
+                      period_s=float(vals["period_s"]),
+                      alpha_z=float(vals["alpha_z"]),
+                      beta_z=float(vals["beta_z"]),
                       kernel=str(vals["kernel"]), n_basis=n,
-                      h=float(vals["h"]),  # type: ignore[arg-type]
+                      h=float(vals["h"]),
                       y_m={j: joints[j][1] for j in JOINTS},
                       weights={j: joints[j][2] for j in JOINTS})
-        omega = float(vals["omega_demo"])  # type: ignore[arg-type]
+        omega = float(vals["omega_demo"])
         if abs(omega - model.omega_demo) > 1e-9 * model.omega_demo:
             raise ValueError(f"{where}: omega_demo {omega!r} != 2 pi / period_s "
                              f"{model.omega_demo!r}")
