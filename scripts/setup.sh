@@ -19,7 +19,7 @@ fi
 
 PY=${PYTHON:-python3}
 need_pip=""
-for m in cffi numpy matplotlib pytest hypothesis PIL; do
+for m in cffi numpy matplotlib pytest hypothesis PIL wheel setuptools; do
   $PY -c "import $m" >/dev/null 2>&1 || need_pip=1
 done
 if [ -n "$need_pip" ]; then

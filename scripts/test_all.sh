@@ -17,10 +17,14 @@ cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCPG_SANITIZE=ON \
 cmake --build build/asan
 ctest --test-dir build/asan --output-on-failure
 
-for area in python firmware; do
-  if [ -f "scripts/test_$area.sh" ]; then
-    echo "== $area tests"
-    bash "scripts/test_$area.sh"
-  fi
-done
+if [ -f scripts/test_python.sh ]; then
+  echo "== python tests against the Q16.16 build"
+  CPG_FIXED_POINT=1 bash scripts/test_python.sh
+  echo "== python tests against the float build (left installed)"
+  bash scripts/test_python.sh
+fi
+if [ -f scripts/test_firmware.sh ]; then
+  echo "== firmware: cross builds under QEMU"
+  bash scripts/test_firmware.sh
+fi
 echo "test_all: all tests passed"

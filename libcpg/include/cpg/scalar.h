@@ -68,23 +68,38 @@ static inline cpg_scalar cpg_neg(cpg_scalar a)
 {
     return cpg_sat64(-(int64_t)a);
 }
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+/* Cores without a 32x32->64 multiply or a divide instruction (Cortex-M0/M0+/
+ * M23): the exact product and quotient from 32-bit operations, instead of the
+ * generic 64-bit library routines (__aeabi_lmul, __aeabi_ldivmod). Same
+ * results as the plain int64_t expressions used elsewhere. */
+#define CPG_SCALAR_SPLIT_MULDIV 1
+#endif
+
+/// Fixed only: the exact 64-bit product of the raw values [raw^2].
+static inline int64_t cpg_mul_wide(cpg_scalar a, cpg_scalar b)
+{
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
+    /* a = ah 2^16 + al with al in [0, 65535]; every partial product fits 32 bits */
+    const int32_t ah = a >> 16, bh = b >> 16;
+    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu), bl = (int32_t)((uint32_t)b & 0xFFFFu);
+    const int64_t mid = (int64_t)(ah * bl) + (int64_t)(bh * al);
+    return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
+#else
+    return (int64_t)a * (int64_t)b;
+#endif
+}
 /// Fixed only: a * b / 2^shift, rounded to nearest (ties up), saturated. Lets a
 /// module keep a quantity in another Q format (shift = 16 is cpg_mul). shift in [1, 31].
 static inline cpg_scalar cpg_mul_shift(cpg_scalar a, cpg_scalar b, int shift)
 {
     /* >> of a negative int64_t is arithmetic on every supported compiler (gcc, clang) */
-    const int64_t p = (int64_t)a * (int64_t)b;
+    const int64_t p = cpg_mul_wide(a, b);
     return cpg_sat64((p + ((int64_t)1 << (shift - 1))) >> shift);
 }
 static inline cpg_scalar cpg_mul(cpg_scalar a, cpg_scalar b)
 {
     return cpg_mul_shift(a, b, CPG_FRAC_BITS);
-}
-/// Fixed only: the exact 64-bit product of the raw values (for comparisons
-/// that must not round or saturate) [raw^2].
-static inline int64_t cpg_mul_wide(cpg_scalar a, cpg_scalar b)
-{
-    return (int64_t)a * (int64_t)b;
 }
 /// Fixed only: a * 2^shift / b rounded to nearest (ties away from zero),
 /// saturated; shift = 16 is cpg_div. b = 0 gives the rail of a's sign (0 for
@@ -101,7 +116,30 @@ static inline cpg_scalar cpg_div_shift(cpg_scalar a, cpg_scalar b, int shift)
         d = -d;
     }
     n += (n >= 0) ? d / 2 : -(d / 2);
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
+    /* |n| / d by shift-and-subtract on a 32-bit remainder (d < 2^31, so the
+     * remainder never needs 33 bits); 32 bounded steps */
+    const bool neg = n < 0;
+    const uint64_t un = neg ? (uint64_t)(-n) : (uint64_t)n;
+    const uint32_t ud = (uint32_t)d;
+    uint32_t r = (uint32_t)(un >> 32), lo = (uint32_t)un, q = 0;
+    if (r >= ud)
+        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX; /* quotient >= 2^32 */
+    for (int i = 0; i < 32; ++i)
+    {
+        r = (r << 1) | (lo >> 31);
+        lo <<= 1;
+        q <<= 1;
+        if (r >= ud)
+        {
+            r -= ud;
+            q |= 1u;
+        }
+    }
+    return cpg_sat64(neg ? -(int64_t)q : (int64_t)q);
+#else
     return cpg_sat64(n / d);
+#endif
 }
 /// a / b rounded to nearest (ties away from zero), saturated; see cpg_div_shift.
 static inline cpg_scalar cpg_div(cpg_scalar a, cpg_scalar b)
@@ -280,6 +318,15 @@ static inline cpg_scalar cpg_mac(cpg_scalar a, cpg_scalar b, cpg_scalar c)
 /// Wrap an angle into [0, 2pi) [rad]. Bounded: one division, no loop.
 static inline cpg_scalar cpg_wrap_2pi(cpg_scalar x)
 {
+    if (x >= CPG_S(0.0) && x < CPG_TWO_PI)
+        return x; /* what the general path returns here (checked for every float) */
+    if (!(x > CPG_S(-65536.0) && x < CPG_S(65536.0)))
+    {
+        /* large |x|: fmodf is exact and avoids the int overflow of floorf's cast */
+        cpg_scalar m = fmodf(x, CPG_TWO_PI);
+        m = (m < CPG_S(0.0)) ? m + CPG_TWO_PI : m;
+        return (m >= CPG_TWO_PI) ? CPG_S(0.0) : m;
+    }
     cpg_scalar n = cpg_from_int(cpg_floor_int(cpg_div(x, CPG_TWO_PI)));
     cpg_scalar y = cpg_sub(x, cpg_mul(n, CPG_TWO_PI));
     if (y < CPG_S(0.0))
