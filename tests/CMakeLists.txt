@@ -23,9 +23,12 @@ function(cpg_test_library name)
   target_compile_definitions(${name} PUBLIC CPG_USER_ASSERT CPG_ENABLE_ASSERT ${ARGN})
 endfunction()
 
-cpg_test_library(cpg_test_float)
-set(_cpg_test_variants float)
-if(CPG_TEST_Q16)
+set(_cpg_test_variants "")
+if(NOT CMAKE_CROSSCOMPILING)
+  cpg_test_library(cpg_test_float)
+  list(APPEND _cpg_test_variants float)
+endif()
+if(CPG_TEST_Q16 AND NOT CMAKE_CROSSCOMPILING)
   cpg_test_library(cpg_test_q16 CPG_FIXED_POINT)
   list(APPEND _cpg_test_variants q16)
 endif()
@@ -56,12 +59,18 @@ function(cpg_add_test_variant name)
   endforeach()
 endfunction()
 
-cpg_add_test_variant(osc c/test_osc.c)
-cpg_add_test_variant(lwr c/test_lwr.c)
-cpg_add_test_variant(dmp c/test_dmp.c)
-cpg_add_test_variant(gait c/test_gait.c)
-cpg_add_test_variant(pd c/test_pd.c)
-cpg_add_test_variant(controller c/test_controller.c)
+# The C tests need a hosted C library (stdio for messages and golden files).
+# On a cross build they are not built yet (running them on the emulated
+# Cortex-M needs a semihosting start-up); no_alloc below still checks the
+# target's libcpg.a with the target's nm.
+if(NOT CMAKE_CROSSCOMPILING)
+  cpg_add_test_variant(osc c/test_osc.c)
+  cpg_add_test_variant(lwr c/test_lwr.c)
+  cpg_add_test_variant(dmp c/test_dmp.c)
+  cpg_add_test_variant(gait c/test_gait.c)
+  cpg_add_test_variant(pd c/test_pd.c)
+  cpg_add_test_variant(controller c/test_controller.c)
+endif()
 
 # no_alloc: the shipped libcpg.a must not import allocation, stdio or exit.
 # no_alloc.selftest runs the same script on a probe library that does, and

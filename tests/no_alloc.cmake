@@ -11,7 +11,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${NM} failed on ${LIB}: ${err}")
 endif()
 # nm must have listed at least one object, or the check proves nothing.
-string(REGEX MATCHALL "[^\n]+\\.o:" objects "${out}")
+string(REGEX MATCHALL "[^\n]+\\.o(bj)?:" objects "${out}")
 list(LENGTH objects n_objects)
 if(n_objects EQUAL 0)
   message(FATAL_ERROR "no objects listed by ${NM} -u ${LIB}")
