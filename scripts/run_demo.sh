@@ -5,7 +5,7 @@
 # measure the targets.
 #   bash scripts/run_demo.sh            # ~1 min on 2 cores
 # Outputs: figures/sim/*.png, walker.gif, summary.json, targets.json (committed),
-#          build/demo/model.cpgmodel, build/demo/walk.csv (not committed).
+#          build/demo/model.cpgmodel, walk.csv, walk_summary.json (not committed).
 # CPG_PIP_TARGET=DIR installs the package into DIR (PYTHONPATH) instead of the
 # current Python environment.
 set -euo pipefail
@@ -23,19 +23,18 @@ echo "== install the Python package (cpg, cpg.sim)"
 PIP=("$PY" -m pip install -q --root-user-action=ignore --force-reinstall --no-deps)
 if $PY -c "import cffi, setuptools, wheel" >/dev/null 2>&1; then PIP+=(--no-build-isolation); fi
 if [ -n "${CPG_PIP_TARGET:-}" ]; then
-  PIP+=(--target "$CPG_PIP_TARGET")
+  PIP+=(--target "$CPG_PIP_TARGET" --upgrade)
   export PYTHONPATH="$CPG_PIP_TARGET${PYTHONPATH:+:$PYTHONPATH}"
 fi
 "${PIP[@]}" ./python
 
 echo "== learn the DMPs from the demonstration ($DEMO)"
-mkdir -p "$BUILD/demo"
-MODEL="$BUILD/demo/model.cpgmodel"
+MODEL="$BUILD/model.cpgmodel"
 $PY -m cpg fit "$DEMO" --out "$MODEL"
 
 echo "== walk from standing: omega0 4.78 rad/s, K 0.5, 20 s"
 "$BUILD/sim_box2d/sim_box2d" --model "$MODEL" --omega0 4.78 --K 0.5 --duration 20 \
-  --log "$BUILD/demo/walk.csv" --summary "$BUILD/demo/walk_summary.json" --quiet \
+  --log "$BUILD/walk.csv" --summary "$BUILD/walk_summary.json" --quiet \
   | $PY -c 'import json, sys
 s = json.load(sys.stdin)
 print("fell %s, %d steps, %.2f m, %.3f m/s, omega %.3f rad/s (pendulum 7.87: %+.1f %%), step %.3f s, CoT %.3f"

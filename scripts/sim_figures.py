@@ -6,7 +6,7 @@ Writes into figures/sim/ (default):
                   heel strikes marked
   step_zoom.png   Figs 9-10: left leg over 4 steps from t = 15 s, angles and torque
                   commands, late swing of the left knee shaded (the passive knee)
-  stick.png       Fig 11: stick figures of one step at 15 frames/s
+  stick.png       Fig 11: stick figures of two steps at 15 frames/s (overlaid and as a film strip)
   walker.gif      animation of the walker (first 8 s, 25 frames/s)
   adaptation.png  Fig 12: step duration per step and omega-hat over time, K = 0.2 / 0.5 / 0.8,
                   from omega0 = 4.78, 4.19 and 10 rad/s; pendulum estimate 7.87 rad/s
@@ -116,19 +116,25 @@ def draw_robot(ax, log, i, alpha=1.0, offset=0.0):
 def fig_stick(w, out, t_from=15.0):
     log, ev = w.log, w.events
     hs = [e for e in ev if e[0] >= t_from]
-    if len(hs) < 2:
+    if len(hs) < 3:
         return
-    t0, t1 = hs[0][0], hs[1][0]
+    t0, t1 = hs[0][0], hs[2][0]
     idx = np.arange(int(round(t0 / 0.001)), int(round(t1 / 0.001)) + 1, 67)  # 15 frames/s
-    fig, ax = plt.subplots(figsize=(9, 3.2))
+    fig, axs = plt.subplots(2, 1, figsize=(10, 5.5))
     for n, i in enumerate(idx):
-        draw_robot(ax, log, i, alpha=0.25 + 0.75 * n / max(1, len(idx) - 1))
-    ax.axhline(0, color="k", lw=1)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_title("One step (t = %.2f-%.2f s, %.3f s) at 15 frames/s; blue left, red right leg"
-                 % (t0, t1, t1 - t0), fontsize=9)
+        draw_robot(axs[0], log, i, alpha=0.25 + 0.75 * n / max(1, len(idx) - 1))
+        # film strip: frame n drawn 0.12 m to the right of frame n-1, relative to its own hip
+        draw_robot(axs[1], log, i, offset=log["hip_x"][i] - 0.12 * n)
+        axs[1].text(0.12 * n, 0.43, "%.3f" % (log["t"][i] - t0), fontsize=7, ha="center")
+    for ax in axs:
+        ax.axhline(0, color="k", lw=1)
+        ax.set_aspect("equal")
+        ax.set_ylabel("y [m]")
+    axs[0].set_xlabel("x [m]")
+    axs[1].set_xlabel("frames 67 ms apart (time since the first heel strike [s] above each)")
+    axs[1].set_xticks([])
+    axs[0].set_title("Two steps (t = %.2f-%.2f s) at 15 frames/s, as the paper's Fig. 11; blue left, red right leg"
+                     % (t0, t1), fontsize=9)
     fig.tight_layout()
     fig.savefig(out / "stick.png", dpi=90)
     plt.close(fig)

@@ -1,6 +1,7 @@
 #include "walker.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -181,6 +182,7 @@ int Walker::step(long n)
     if (fell_)
         return CPG_SIM_FELL;
     const auto w0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const double dt = cfg_.dt;
     const double r = bp_.foot_radius;
     int rc = CPG_SIM_OK;
@@ -297,6 +299,7 @@ int Walker::step(long n)
         }
     }
     wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    cpu_s_ += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     return rc;
 }
 
@@ -423,6 +426,8 @@ std::string Walker::summary_json() const
     o << "  \"cost_of_transport\": " << jnum(cot) << ",\n";
     o << "  \"wall_time_s\": " << jnum(wall_s_) << ",\n";
     o << "  \"realtime_factor\": " << jnum(wall_s_ > 0.0 ? dur / wall_s_ : NAN) << ",\n";
+    o << "  \"cpu_time_s\": " << jnum(cpu_s_) << ",\n";
+    o << "  \"realtime_factor_cpu\": " << jnum(cpu_s_ > 0.0 ? dur / cpu_s_ : NAN) << ",\n";
     o << "  \"model\": {\"source\": " << jstr(model_.source) << ", \"learner\": " << jstr(model_.learner)
       << ", \"period_s\": " << jnum(model_.period_s) << ", \"omega_demo\": " << jnum(model_.omega_demo)
       << ", \"n_basis\": " << model_.n_basis << ", \"h\": " << jnum(model_.h)

@@ -83,6 +83,7 @@ class Walker
     // speed over the last 10 s: hip x history sampled each 0.1 s
     std::vector<double> x_hist_;
     double wall_s_ = 0.0;
+    double cpu_s_ = 0.0;
 };
 
 } // namespace cpgsim
