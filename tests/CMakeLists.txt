@@ -64,6 +64,7 @@ endfunction()
 # Cortex-M needs a semihosting start-up); no_alloc below still checks the
 # target's libcpg.a with the target's nm.
 if(NOT CMAKE_CROSSCOMPILING)
+  cpg_add_test_variant(base c/test_base.c)
   cpg_add_test_variant(osc c/test_osc.c)
   cpg_add_test_variant(lwr c/test_lwr.c)
   cpg_add_test_variant(dmp c/test_dmp.c)

@@ -465,6 +465,42 @@ static int test_controller_fault_mode(void)
     return 0;
 }
 
+/* cpg_controller_run is n ticks: same outputs and state as n single ticks,
+ * and it stops at the first bad sensor sample with that sample's status,
+ * leaving the state of the ticks before it. */
+static int test_controller_run_batch(void)
+{
+    enum
+    {
+        N = 300,
+        BAD = 150
+    };
+    static cpg_sensors in[N];
+    static cpg_output out_run[N], out_tick[N];
+    memset(in, 0, sizeof in);
+    for (long i = 0; i < N; ++i)
+    {
+        contacts(i, in[i].contact);
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+            in[i].q[j] = S(0.2 * sin(0.02 * (double)i + j));
+    }
+    in[BAD].q[2] = S(7.0); /* beyond q_limit */
+    cpg_controller_def d = walk_def(false);
+    /* one instance run both ways (its struct holds pointers to itself) */
+    static cpg_controller ctl, after_run;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE_STATUS(cpg_controller_run(&ctl, in, S(DT), N, out_run), CPG_ERR_ARG);
+    CPG_ENSURE(zero_torques(&out_run[BAD]));
+    after_run = ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    for (int i = 0; i < BAD; ++i)
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in[i], S(DT), &out_tick[i]));
+    CPG_ENSURE(memcmp(&after_run, &ctl, sizeof ctl) == 0);
+    for (int i = 0; i < BAD; ++i)
+        CPG_ENSURE(memcmp(out_run[i].torque, out_tick[i].torque, sizeof out_run[i].torque) == 0);
+    return 0;
+}
+
 /* On-line learning (kinesthetic teaching): from zero weights, with the joints
  * measured moving along the pattern (phase-locked to the controller), the
  * DMPs learn to produce it: after 20 periods q_des follows the measured
@@ -622,6 +658,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_bad_sensors);
     CPG_RUN(test_controller_bad_defs);
     CPG_RUN(test_controller_fault_mode);
+    CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_online_learning);
     CPG_RUN(test_controller_determinism);
     return cpg_failures != 0;
