@@ -284,9 +284,15 @@ cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar
         cpg_scalar n0 = cpg_add(w[0], lwr_mul_p(cpg_mul(g, px0), e));
         cpg_scalar n1 = cpg_add(w[1], lwr_mul_p(cpg_mul(g, px1), e));
         cpg_scalar q[3];
-        q[0] = cpg_div(cpg_sub(p[0], lwr_gab(g, px0, px0)), lambda);
-        q[1] = cpg_div(cpg_sub(p[1], lwr_gab(g, px0, px1)), lambda);
-        q[2] = cpg_div(cpg_sub(p[2], lwr_gab(g, px1, px1)), lambda);
+        q[0] = cpg_sub(p[0], lwr_gab(g, px0, px0));
+        q[1] = cpg_sub(p[1], lwr_gab(g, px0, px1));
+        q[2] = cpg_sub(p[2], lwr_gab(g, px1, px1));
+        if (lambda != CPG_S(1.0)) /* x / 1 is exact in both builds: skip three divisions */
+        {
+            q[0] = cpg_div(q[0], lambda);
+            q[1] = cpg_div(q[1], lambda);
+            q[2] = cpg_div(q[2], lambda);
+        }
         if (!cpg_isfinite(n0) || !cpg_isfinite(n1) || !cpg_isfinite(q[0]) ||
             !cpg_isfinite(q[1]) || !cpg_isfinite(q[2]) || cpg_is_saturated(n0) ||
             cpg_is_saturated(n1) || cpg_is_saturated(q[0]) || cpg_is_saturated(q[2]))

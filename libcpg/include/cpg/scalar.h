@@ -93,6 +93,20 @@ static inline int64_t cpg_mul_wide(cpg_scalar a, cpg_scalar b)
 /// module keep a quantity in another Q format (shift = 16 is cpg_mul). shift in [1, 31].
 static inline cpg_scalar cpg_mul_shift(cpg_scalar a, cpg_scalar b, int shift)
 {
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
+    if (shift >= 16)
+    {
+        /* a b = hh 2^32 + mid 2^16 + lo; (a b + 2^(s-1)) >> s computed as
+         * ((hh 2^16 + mid + ((lo + 2^(s-1)) >> 16)) >> (s - 16)), exactly */
+        const int32_t ah = a >> 16, bh = b >> 16;
+        const uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+        const uint32_t lo = al * bl;
+        const uint32_t c = (shift == 16) ? (lo + 0x8000u) >> 16 : (lo >> 16) + (1u << (shift - 17));
+        const int64_t t = (int64_t)(ah * bh) * 65536 + (int64_t)(ah * (int32_t)bl) +
+                          (int64_t)(bh * (int32_t)al) + (int64_t)c;
+        return cpg_sat64(t >> (shift - 16));
+    }
+#endif
     /* >> of a negative int64_t is arithmetic on every supported compiler (gcc, clang) */
     const int64_t p = cpg_mul_wide(a, b);
     return cpg_sat64((p + ((int64_t)1 << (shift - 1))) >> shift);
@@ -179,17 +193,18 @@ static inline cpg_scalar cpg_abs(cpg_scalar a)
 }
 /* Transcendentals (src/scalar.c; maximum errors measured over dense sweeps
  * there and checked by tests/c/test_scalar.c): */
-/// sin(x), any x; |error| <= 2 LSB (3.1e-5) [-].
+/// sin(x), any x; |error| <= 1 LSB (1.5e-5) for |x| <= 8 pi [-].
 CPG_API cpg_scalar cpg_sin(cpg_scalar x);
-/// cos(x), any x; |error| <= 2 LSB (3.1e-5) [-].
+/// cos(x), any x; |error| <= 1 LSB (1.5e-5) for |x| <= 8 pi [-].
 CPG_API cpg_scalar cpg_cos(cpg_scalar x);
-/// exp(x); saturates for x > 10.397; relative error <= 2e-5 plus 1 LSB [-].
+/// exp(x); saturates for x > 10.397; |error| <= 1 LSB for x <= 0, relative
+/// error <= 4e-6 plus 1 LSB above [-].
 CPG_API cpg_scalar cpg_exp(cpg_scalar x);
 /// sqrt(x), correctly rounded (1/2 LSB); 0 for x <= 0 [-].
 CPG_API cpg_scalar cpg_sqrt(cpg_scalar x);
-/// acos(x) in [0, pi], x clamped to [-1, 1]; |error| <= 1e-4 rad [rad].
+/// acos(x) in [0, pi], x clamped to [-1, 1]; |error| <= 2 LSB (3e-5) [rad].
 CPG_API cpg_scalar cpg_acos(cpg_scalar x);
-/// log(x); x <= 0 gives CPG_SCALAR_MIN; |error| <= 2 LSB [-].
+/// log(x); x <= 0 gives CPG_SCALAR_MIN; |error| <= 1 LSB [-].
 CPG_API cpg_scalar cpg_log(cpg_scalar x);
 /// Wrap an angle into [0, 2pi) [rad]. Bounded, no division: the turn count
 /// comes from a multiply by 1/(2pi) and is corrected by one step either way.

@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# Firmware checks (called by scripts/test_all.sh):
+#  1. cross-builds the Cortex-M4F float image (mps2-an386) and the Cortex-M0
+#     Q16.16 image (microbit, stand-in for M0+) with cmake/arm-none-eabi.cmake;
+#  2. runs the replay images (N = 25, runtime and on-line learning) under
+#     qemu-system-arm and compares their torques with the same firmware loop
+#     built for the host (FW_HOST): Q16.16 bit for bit; float within 1e-4 N m
+#     (newlib's and glibc's sinf/cosf/expf differ by an ulp or so, which the
+#     DMP integration carries forward: 1e-4 N m is 3e-5 of the 3 N m torque
+#     limit and 1e-5 rad of tracking error at kp = 8 N m/rad);
+#  3. nm: the cross-built libcpg.a of both images imports no allocation,
+#     stdio, exit or assert; the Q16.16 one no libm and no soft-float routine;
+#  4. a header/library scalar mismatch fails to link;
+#  5. host agreement of the two builds: DMP outputs over the 10 s closed-loop
+#     sensor sequence within 1e-3 rad; on-line RLS learning of the bundled human
+#     cycle in Q16.16 within 0.5 deg RMS of the demonstration.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+B=build/firmware
+CSV=data/gait/opensim_subject01_walk_right_cycle.csv
+[ -f "$CSV" ] || CSV=/work/shared/data/gait/opensim_subject01_walk_right_cycle.csv
+QEMU_FLAGS=(-nographic -monitor none -serial none -semihosting-config enable=on,target=native
+  -icount shift=0,sleep=off)
+M0_FLAGS="-mcpu=cortex-m0 -mthumb -mfloat-abi=soft"
+
+echo "== firmware: host libraries (float, Q16.16)"
+for v in float q16; do
+  fp=OFF; [ $v = q16 ] && fp=ON
+  cmake -S . -B $B/host-$v -G Ninja -DCMAKE_BUILD_TYPE=Release -DCPG_FIXED_POINT=$fp \
+    -DCPG_BUILD_TESTS=OFF -DCPG_BUILD_SIM=OFF -DCPG_BUILD_BENCH=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null
+  cmake --build $B/host-$v --target cpg -j2 >/dev/null
+  def=""; [ $v = q16 ] && def=-DCPG_FIXED_POINT
+  for learn in 0 1; do
+    cc -std=c99 -O2 -ffp-contract=off $def -DFW_HOST -DFW_N_BASIS=25 -DFW_LEARN=$learn \
+      -Ifirmware_stub -Ifirmware_stub/data -Ilibcpg/include firmware_stub/main.c \
+      firmware_stub/hal_replay.c $B/host-$v/libcpg/libcpg.a -lm -o $B/host-$v/fw_host_l$learn
+    $B/host-$v/fw_host_l$learn > $B/host-$v/replay_l$learn.log
+  done
+  cc -std=gnu99 -O2 -ffp-contract=off $def -Ilibcpg/include -Ifirmware_stub/tools \
+    firmware_stub/tools/agree.c firmware_stub/tools/fw_demo.c $B/host-$v/libcpg/libcpg.a -lm \
+    -o $B/host-$v/agree
+done
+
+echo "== firmware: cross builds (Cortex-M4F float, Cortex-M0 Q16.16)"
+cmake -S . -B $B/m4 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
+  -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null
+cmake -S . -B $B/m0 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
+  -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON \
+  -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS" >/dev/null
+cmake --build $B/m4 -j2 >/dev/null
+cmake --build $B/m0 -j2 >/dev/null
+
+echo "== firmware: QEMU replays against the host build"
+fail=0
+for learn in 0 1; do
+  img=cpg_fw; [ $learn = 1 ] && img=cpg_fw_n25_learn
+  timeout 600 qemu-system-arm -M microbit "${QEMU_FLAGS[@]}" -kernel $B/m0/firmware_stub/$img.elf \
+    > $B/m0/$img.log 2>&1 || { echo "qemu microbit $img failed"; fail=1; }
+  timeout 600 qemu-system-arm -M mps2-an386 "${QEMU_FLAGS[@]}" -kernel $B/m4/firmware_stub/$img.elf \
+    > $B/m4/$img.log 2>&1 || { echo "qemu mps2-an386 $img failed"; fail=1; }
+  grep -q "^SAFE_STOP reason=1 tick=10000" $B/m0/$img.log || { echo "M0 $img: no safe stop"; fail=1; }
+  grep -q "^SAFE_STOP reason=1 tick=10000" $B/m4/$img.log || { echo "M4 $img: no safe stop"; fail=1; }
+  echo -n "M0 Q16.16 $img vs host Q16.16: "
+  python3 firmware_stub/tools/compare.py exact $B/m0/$img.log $B/host-q16/replay_l$learn.log || fail=1
+  echo -n "M4F float $img vs host float: "
+  python3 firmware_stub/tools/compare.py float $B/m4/$img.log $B/host-float/replay_l$learn.log 1e-4 || fail=1
+done
+
+echo "== firmware: nm checks of the cross-built libcpg.a"
+forbidden='^(malloc|calloc|realloc|free|printf|fprintf|sprintf|puts|putchar|abort|exit|_exit|assert|__assert_func)$'
+# symbols the archive imports: undefined in some member and defined in none
+imports() {
+  comm -23 <(arm-none-eabi-nm -u "$1" | awk 'NF>=2 {print $2}' | sort -u) \
+    <(arm-none-eabi-nm --defined-only "$1" | awk 'NF>=3 {print $3}' | sort -u)
+}
+for t in m4 m0; do
+  und=$(imports $B/$t/libcpg/libcpg.a)
+  if echo "$und" | grep -Eq "$forbidden"; then
+    echo "$t libcpg.a imports: $(echo "$und" | grep -E "$forbidden" | tr '\n' ' ')"; fail=1
+  else
+    echo "$t libcpg.a: no allocation/stdio/exit/assert (imports: $(echo "$und" | tr '\n' ' '))"
+  fi
+done
+und=$(imports $B/m0/libcpg/libcpg.a)
+if echo "$und" | grep -Eq '^(__aeabi_[fd]|__aeabi_[ui]*[2][fd]|.*(sin|cos|exp|sqrt|log|floor|fabs)f?$)'; then
+  echo "m0 libcpg.a imports libm or soft-float: $und"; fail=1
+else
+  echo "m0 libcpg.a: no libm, no soft-float (links with -nostdlib + libgcc)"
+fi
+
+echo "== firmware: header/library mismatch fails to link"
+cat > $B/mismatch.c <<'CEOF'
+#include "cpg/cpg.h"
+int main(void)
+{
+    cpg_osc osc;
+    cpg_osc_def d = cpg_osc_default_def();
+    return (int)cpg_osc_init(&osc, &d);
+}
+CEOF
+if cc -std=c99 -DCPG_FIXED_POINT -Ilibcpg/include $B/mismatch.c $B/host-float/libcpg/libcpg.a -lm \
+    -o $B/mismatch 2>/dev/null; then echo "fixed header + float library linked"; fail=1; fi
+if cc -std=c99 -Ilibcpg/include $B/mismatch.c $B/host-q16/libcpg/libcpg.a -lm \
+    -o $B/mismatch 2>/dev/null; then echo "float header + fixed library linked"; fail=1; fi
+cc -std=c99 -DCPG_FIXED_POINT -Ilibcpg/include $B/mismatch.c $B/host-q16/libcpg/libcpg.a -o $B/mismatch
+echo "mismatched builds fail to link; matched builds link"
+
+echo "== firmware: float vs Q16.16 agreement on the host"
+$B/host-float/agree replay > $B/agree_float.txt
+$B/host-q16/agree replay > $B/agree_q16.txt
+python3 firmware_stub/tools/compare.py agree $B/agree_float.txt $B/agree_q16.txt 1e-3 || fail=1
+$B/host-float/agree rls "$CSV" | sed 's/^/float /'
+$B/host-q16/agree rls "$CSV" | sed 's/^/Q16.16 /' | tee $B/rls_q16.txt
+awk '{ if ($5 > 0.5) bad = 1 } END { exit bad }' $B/rls_q16.txt \
+  || { echo "Q16.16 RLS learning above 0.5 deg RMS"; fail=1; }
+
+[ $fail = 0 ] && echo "test_firmware: all checks passed" || { echo "test_firmware: FAILED"; exit 1; }
