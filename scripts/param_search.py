@@ -12,7 +12,8 @@ then smallest change of Kd) is chosen: the search never looks at the pendulum
 estimate, so the adapted frequency it lands on is a result, not a fit.
 
 --wide adds a second table that varies the pattern (r0, y_m_knee) around the chosen
-set, to show how the fixed point depends on it (informational).
+set, to show how the fixed point depends on it (informational), with the phase at which
+the swing foot would land under perfect tracking (kin_touchdown_rad; pi is the fixed point).
 
 Writes figures/sim/param_search.csv (and param_search_wide.csv) and prints tables.
 Needs the cpg package with cpg.sim (pip install ./python).
@@ -34,6 +35,27 @@ SOURCE = {"demo": DEMO}  # or {"model": path} with --model
 TABLE2 = {"kd": 0.05, "kp_scale": 1.0, "y_m_hip": 0.0, "r0": 0.7, "y_m_knee": 0.35}
 
 
+def kinematic_touchdown_phase(s: "sim.Sim") -> float:
+    """Phase of the stance leg at which the swing foot would touch the ground if the
+    joints tracked the pattern exactly (level torso, stance foot on the ground), in
+    (0, 2 pi); the adaptation's fixed point needs pi. Below pi the foot lands early
+    and only tracking lag (which grows with omega) can delay it to pi."""
+    p = s.summary()["params"]
+    lt, ls = p["lengths_m"][1], p["lengths_m"][0] - p["foot_radius_m"]
+    q = s.pattern(2000)
+    phase = 2.0 * np.pi * np.arange(len(q)) / len(q)
+
+    def drop(qh, qk):  # hip height above the foot centre
+        return lt * np.cos(-qh) + ls * np.cos(-qh - qk)
+
+    clear = drop(q[:, 0], q[:, 1]) - drop(q[:, 2], q[:, 3])  # left stance, right foot height
+    up = np.nonzero(clear > 0.005)[0]
+    if len(up) == 0:
+        return float("nan")
+    down = np.nonzero((np.arange(len(q)) > up[0]) & (clear <= 0.0))[0]
+    return float(phase[down[0]]) if len(down) else float("nan")
+
+
 def evaluate(params: dict, duration: float) -> dict:
     """Walk from omega0 = 4.78 and 10 rad/s; return the walking measures."""
     out = dict(params)
@@ -43,6 +65,8 @@ def evaluate(params: dict, duration: float) -> dict:
         s = sim.Sim(**SOURCE, log=False, omega0=w0, K=0.5, kd=params["kd"],
                     kp_hip=8.0 * params["kp_scale"], kp_knee=6.0 * params["kp_scale"],
                     y_m_hip=params["y_m_hip"], r0=params["r0"], y_m_knee=params["y_m_knee"])
+        if w0 == 4.78:
+            out["kin_touchdown_rad"] = round(kinematic_touchdown_phase(s), 3)
         s.run(duration)
         m = s.summary()
         om = np.array(m["omega_per_step"][-10:])
@@ -71,6 +95,34 @@ def table(rows: list, cols: list) -> None:
     print("  ".join("%10s" % c[:10] for c in cols))
     for r in rows:
         print("  ".join("%10s" % (("%.4g" % r[c]) if isinstance(r[c], float) else str(r[c]))[:10] for c in cols))
+
+
+def plot_wide(rows: list, path: Path) -> None:
+    """omega-hat fixed point (both starting points) against the kinematic touchdown phase."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for r in rows:
+        for key, mk in (("w0_4.78_omega", "o"), ("w0_10_omega", "s")):
+            if r[key] != "":
+                ax.plot(r["kin_touchdown_rad"], r[key], mk, color="C0" if r["walks"] else "0.6",
+                        mfc="none" if mk == "s" else None)
+        ax.annotate("r0 %.1f, y_m_knee %.2f" % (r["r0"], r["y_m_knee"]),
+                    (r["kin_touchdown_rad"], r["w0_4.78_omega"] or 0), fontsize=6, xytext=(3, 3),
+                    textcoords="offset points")
+    ax.axvline(np.pi, color="k", ls=":", lw=1)
+    ax.axhline(7.874, color="C3", ls=":", lw=1)
+    ax.text(np.pi, ax.get_ylim()[1], " pi", va="top", fontsize=8)
+    ax.text(ax.get_xlim()[0], 7.874, " pendulum 7.87", va="bottom", fontsize=7, color="C3")
+    ax.set_xlabel("stance-leg phase at which the swing foot lands under perfect tracking [rad]")
+    ax.set_ylabel("adapted omega (last 10 steps) [rad/s]")
+    ax.set_title("Where eq (19) lands is set by the pattern's touchdown phase (o: omega0 4.78, "
+                 "square: 10; blue walks, grey irregular)", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
 
 
 def main() -> None:
@@ -120,8 +172,11 @@ def main() -> None:
             w.writeheader()
             w.writerows(wide)
         print("\nStage 2 (informational): pattern varied around the chosen PD")
-        table(wide, ["r0", "y_m_knee", "walks", "omega_star", "w0_4.78_omega", "w0_10_omega",
-                     "w0_4.78_spread", "speed_mps", "cot", "step_s"])
+        table(wide, ["r0", "y_m_knee", "kin_touchdown_rad", "walks", "omega_star", "w0_4.78_omega",
+                     "w0_10_omega", "w0_4.78_spread", "speed_mps", "cot", "step_s"])
+        plot_wide(wide, a.out / "fixed_point_vs_touchdown.png")
+        print("kin_touchdown_rad: stance-leg phase at which the swing foot lands under perfect tracking;\n"
+              "the fixed point needs pi = 3.142, so a pattern that lands early needs lag, i.e. a high omega")
 
 
 if __name__ == "__main__":

@@ -36,3 +36,14 @@ if(CPG_BUILD_TESTS)
   target_compile_options(test_sim_model PRIVATE ${CPG_SIM_WARNINGS})
   add_test(NAME sim.model COMMAND test_sim_model ${PROJECT_SOURCE_DIR})
 endif()
+
+if(CPG_BUILD_TESTS)
+  # The binary end to end: --help, and a 3 s walk from standing learned from the bundled demo.
+  add_test(NAME sim.cli_help COMMAND sim_box2d --help)
+  set_tests_properties(sim.cli_help PROPERTIES PASS_REGULAR_EXPRESSION "--omega0")
+  add_test(NAME sim.cli_walk COMMAND sim_box2d --duration 3
+    --demo ${PROJECT_SOURCE_DIR}/data/gait/opensim_subject01_walk_right_cycle.csv)
+  set_tests_properties(sim.cli_walk PROPERTIES PASS_REGULAR_EXPRESSION "\"fell\": false")
+  add_test(NAME sim.cli_bad_option COMMAND sim_box2d --no-such-option)
+  set_tests_properties(sim.cli_bad_option PROPERTIES WILL_FAIL TRUE)
+endif()

@@ -172,6 +172,17 @@ class Sim:
         lib.cpg_sim_summary_json(self._sim, buf, n + 1)
         return json.loads(ffi.string(buf).decode())
 
+    def pattern(self, n: int = 1000) -> np.ndarray:
+        """Desired angles over one limit cycle, (n, 4) [rad]: left leg phase 2 pi i / n,
+        right leg pi ahead, no contacts (what perfect tracking would do)."""
+        if int(n) != n or n < 1:
+            raise ValueError("n must be a positive integer")
+        buf = np.zeros((int(n), 4), dtype=np.float64)
+        rows = lib.cpg_sim_pattern(self._sim, int(n), ffi.cast("double *", ffi.from_buffer(buf)))
+        if rows != n:
+            raise SimError(lib.CPG_SIM_ERR_CPG, "pattern rollout failed")
+        return buf
+
     def weights(self, joint: str) -> np.ndarray:
         """Learned weights in use for 'hip' or 'knee' (2 n_basis) [rad]."""
         t = {"hip": 0, "knee": 1}[joint]

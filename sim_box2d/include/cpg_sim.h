@@ -120,6 +120,10 @@ size_t cpg_sim_events(const cpg_sim *sim, double *buf, size_t max_events);
 size_t cpg_sim_summary_json(const cpg_sim *sim, char *buf, size_t len);
 /// Write the log as CSV. @return CPG_SIM_OK or CPG_SIM_ERR_IO.
 int cpg_sim_write_log(const cpg_sim *sim, const char *path);
+/// The controller's desired angles (robot convention) over one cycle of its limit
+/// cycle: n rows of 4 (L hip, L knee, R hip, R knee), left phase 2 pi i / n (right
+/// leg at +pi), without contacts. @return rows written (0 on error).
+size_t cpg_sim_pattern(const cpg_sim *sim, size_t n, double *q_des);
 /// Model weights in use: n_basis, and 2 n_basis weights per joint type (human convention) [rad].
 int cpg_sim_model_n_basis(const cpg_sim *sim);
 size_t cpg_sim_model_weights(const cpg_sim *sim, int type, double *buf, size_t len);

@@ -2,6 +2,7 @@
 #include "cpg_sim.h"
 #include "walker.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <new>
 #include <stdexcept>
@@ -202,6 +203,15 @@ int cpg_sim_write_log(const cpg_sim *sim, const char *path)
     {
         return CPG_SIM_ERR_IO;
     }
+}
+
+size_t cpg_sim_pattern(const cpg_sim *sim, size_t n, double *q_des)
+{
+    if (sim == nullptr || q_des == nullptr)
+        return 0;
+    const std::vector<double> p = sim->w.pattern(n);
+    std::copy(p.begin(), p.end(), q_des);
+    return p.size() / 4;
 }
 
 int cpg_sim_model_n_basis(const cpg_sim *sim)

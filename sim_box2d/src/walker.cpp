@@ -168,6 +168,7 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
     }
     if (s != CPG_OK)
         throw std::invalid_argument(std::string("controller init: ") + cpg_status_str(s));
+    def_ = def;
     omega_hat_ = cfg.omega0;
     mode_ = ctl_.mode;
     x0_ = biped_->hip_x();
@@ -301,6 +302,35 @@ int Walker::step(long n)
     wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     cpu_s_ += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     return rc;
+}
+
+std::vector<double> Walker::pattern(size_t n) const
+{
+    std::vector<double> out;
+    if (n == 0)
+        return out;
+    // a second controller on the same def, CPG on from the first tick (DMPs on their
+    // limit cycle), one period of n ticks at 1 rad/s, feet never touching
+    cpg_controller_def d = def_;
+    d.startup_duration = S(0.0);
+    d.gait.adapt = false;
+    d.gait.omega0 = S(1.0);
+    d.dt_max = S(7.0);
+    std::vector<cpg_scalar> st(storage_.size());
+    cpg_controller c;
+    if (cpg_controller_init(&c, &d, st.data(), st.size()) != CPG_OK)
+        return out;
+    cpg_sensors sn{};
+    const cpg_scalar dt = S(2.0 * kPi / static_cast<double>(n));
+    cpg_output o;
+    for (size_t i = 0; i < n; ++i)
+    {
+        if (cpg_controller_tick(&c, &sn, dt, &o) != CPG_OK)
+            return std::vector<double>();
+        for (int j = 0; j < 4; ++j)
+            out.push_back(D(o.q_des[j]));
+    }
+    return out;
 }
 
 void Walker::check_fall()

@@ -46,6 +46,9 @@ class Walker
     const Model &model() const { return model_; }
     double wall_time_s() const { return wall_s_; }
     double dt() const { return cfg_.dt; }  ///< [s]
+    /// The controller's desired joint angles over one cycle of its limit cycle
+    /// (n samples, left leg phase 2 pi i / n, right leg pi ahead), no contacts (4 n values).
+    std::vector<double> pattern(size_t n) const;
 
   private:
     void check_fall();
@@ -58,6 +61,7 @@ class Walker
     std::vector<cpg_scalar> storage_;
     std::array<std::vector<cpg_scalar>, 2> weights_;
     cpg_controller ctl_{};
+    cpg_controller_def def_{};  ///< as given to init (weights point into weights_)
     long tick_ = 0;
     bool fell_ = false;
     double fall_time_ = -1.0;

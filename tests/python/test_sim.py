@@ -104,3 +104,20 @@ def test_bad_options_raise():
         sim.Sim(demo="/nonexistent/demo.csv")
     with pytest.raises(sim.SimError):
         sim.Sim(model="/nonexistent/model.cpgmodel")
+
+
+def test_pattern_legs_half_a_cycle_apart():
+    # PAPER.md 2 #9 (e): the left and right oscillators stay pi apart, so the
+    # right leg's pattern is the left leg's shifted by half a cycle
+    s = sim.Sim(demo=DEMO)
+    q = s.pattern(1000)
+    assert q.shape == (1000, 4)
+    # the two legs' DMPs are integrated separately (Euler, 1000 steps per cycle) from
+    # their stored limit-cycle points, so they agree to O(step); a one-sample phase
+    # error would already give 0.0067 rad on the knee
+    assert np.allclose(q[:, 2], np.roll(q[:, 0], -500), atol=3e-3)
+    assert np.allclose(q[:, 3], np.roll(q[:, 1], -500), atol=3e-3)
+    assert not np.allclose(q[:, 3], np.roll(q[:, 1], -501), atol=3e-3)
+    # knee flexion stays within the robot's limits: no hyperextension demanded beyond
+    # the knee limit's slack, swing flexion below 1.2 rad
+    assert q[:, 1].min() > -0.05 and q[:, 1].max() < 1.2
