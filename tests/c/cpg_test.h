@@ -21,6 +21,13 @@
 #include <string.h>
 
 static long cpg_test_asserts; /* cpg_assert_failed calls so far */
+/* CPG_ENSURE_UNCHANGED's copy of the object (one buffer for all uses). */
+#define CPG_TEST_SNAPSHOT_MAX 4096
+static inline unsigned char *cpg_test_snapshot(void)
+{
+    static unsigned char buf[CPG_TEST_SNAPSHOT_MAX];
+    return buf;
+}
 
 void cpg_assert_failed(const char *cond, const char *file, int line)
 {
@@ -72,9 +79,9 @@ void cpg_assert_failed(const char *cond, const char *file, int line)
 #define CPG_ENSURE_UNCHANGED(obj, nbytes, call, st)                                                \
     do                                                                                             \
     {                                                                                              \
-        static unsigned char cpg_before_[1 << 16];                                                 \
+        unsigned char *cpg_before_ = cpg_test_snapshot();                                          \
         size_t cpg_n_ = (size_t)(nbytes);                                                          \
-        if (cpg_n_ > sizeof cpg_before_)                                                           \
+        if (cpg_n_ > CPG_TEST_SNAPSHOT_MAX)                                                        \
         {                                                                                          \
             fprintf(stderr, "%s:%d: snapshot too large\n", __FILE__, __LINE__);                    \
             return 1;                                                                              \
