@@ -23,17 +23,35 @@ function(cpg_test_library name)
   target_compile_definitions(${name} PUBLIC CPG_USER_ASSERT CPG_ENABLE_ASSERT ${ARGN})
 endfunction()
 
+# Cross builds can run the tests on the emulated Cortex-M4F of
+# cmake/arm-none-eabi.cmake (QEMU mps2-an386, ARM semihosting for stdio and
+# the golden files), linked with firmware_stub/mps2's start-up and script.
+set(_cpg_mps2 ${PROJECT_SOURCE_DIR}/firmware_stub/mps2)
+if(CMAKE_CROSSCOMPILING AND EXISTS ${_cpg_mps2}/startup.c)
+  option(CPG_TEST_ON_TARGET "Build the C tests for the emulated Cortex-M (QEMU mps2-an386)" ON)
+else()
+  set(CPG_TEST_ON_TARGET OFF)
+endif()
+set(_cpg_hosted_tests OFF)
+if(NOT CMAKE_CROSSCOMPILING OR CPG_TEST_ON_TARGET)
+  set(_cpg_hosted_tests ON)
+endif()
+
 set(_cpg_test_variants "")
-if(NOT CMAKE_CROSSCOMPILING)
+if(_cpg_hosted_tests)
   cpg_test_library(cpg_test_float)
   list(APPEND _cpg_test_variants float)
 endif()
-if(CPG_TEST_Q16 AND NOT CMAKE_CROSSCOMPILING)
+if(CPG_TEST_Q16 AND _cpg_hosted_tests)
   cpg_test_library(cpg_test_q16 CPG_FIXED_POINT)
   list(APPEND _cpg_test_variants q16)
 endif()
 
-find_library(CPG_TEST_LIBM m)
+if(CMAKE_CROSSCOMPILING)
+  set(CPG_TEST_LIBM m) # newlib's libm, found by the cross linker itself
+else()
+  find_library(CPG_TEST_LIBM m)
+endif()
 
 # cpg_add_test_variant(<module> <sources>...): one executable per scalar
 # variant, test names <module>.float and <module>.q16. The golden-vector
@@ -55,15 +73,22 @@ function(cpg_add_test_variant name)
     if(CPG_TEST_LIBM)
       target_link_libraries(${_exe} PRIVATE ${CPG_TEST_LIBM})
     endif()
-    add_test(NAME ${name}.${_v} COMMAND ${_exe} ${CPG_TEST_DATA_DIR})
+    if(CMAKE_CROSSCOMPILING)
+      # QEMU takes no program arguments: the data path is the compile-time one
+      target_sources(${_exe} PRIVATE ${_cpg_mps2}/startup.c)
+      target_compile_definitions(${_exe} PRIVATE CPG_TEST_SEMIHOSTING)
+      target_link_options(${_exe} PRIVATE -T${_cpg_mps2}/mps2_an386.ld -nostartfiles
+        --specs=rdimon.specs -u _printf_float -Wl,--defsym=end=__bss_end)
+      add_test(NAME ${name}.${_v} COMMAND ${_exe})
+    else()
+      add_test(NAME ${name}.${_v} COMMAND ${_exe} ${CPG_TEST_DATA_DIR})
+    endif()
   endforeach()
 endfunction()
 
-# The C tests need a hosted C library (stdio for messages and golden files).
-# On a cross build they are not built yet (running them on the emulated
-# Cortex-M needs a semihosting start-up); no_alloc below still checks the
-# target's libcpg.a with the target's nm.
-if(NOT CMAKE_CROSSCOMPILING)
+# The C tests need stdio (messages, golden files): hosted, or on the target
+# through semihosting. no_alloc below checks the target's libcpg.a either way.
+if(_cpg_hosted_tests)
   cpg_add_test_variant(base c/test_base.c)
   cpg_add_test_variant(osc c/test_osc.c)
   cpg_add_test_variant(lwr c/test_lwr.c)

@@ -153,11 +153,43 @@ static inline cpg_scalar cpg_test_inf(void)
 /* Directory of the golden vectors: argv[1] if given, else the compile-time path. */
 static const char *cpg_test_data_dir = CPG_TEST_DATA_DIR;
 
+#if defined(CPG_TEST_SEMIHOSTING)
+/* Emulated Cortex-M (QEMU, ARM semihosting): newlib's stdio goes through
+ * librdimon; the start-up (firmware_stub/mps2/startup.c) calls main() without
+ * arguments and expects a SysTick handler. */
+extern void initialise_monitor_handles(void);
+void SysTick_Handler(void);
+void SysTick_Handler(void)
+{
+}
+static inline void cpg_test_init(int argc, char **argv)
+{
+    (void)argc;
+    (void)argv;
+    initialise_monitor_handles();
+}
+/* SYS_EXIT with ADP_Stopped_ApplicationExit (pass) or RunTimeErrorUnknown. */
+static inline int cpg_test_finish(int failures)
+{
+    fflush(stdout);
+    fflush(stderr);
+    register unsigned r0 __asm__("r0") = 0x18u;
+    register unsigned r1 __asm__("r1") = failures ? 0x20023u : 0x20026u;
+    __asm__ volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
+    return failures != 0;
+}
+#else
 static inline void cpg_test_init(int argc, char **argv)
 {
     if (argc > 1)
         cpg_test_data_dir = argv[1];
 }
+/* Exit status of a test executable: 0 if every test passed. */
+static inline int cpg_test_finish(int failures)
+{
+    return failures != 0;
+}
+#endif
 
 /* Read every number of a golden file (tests/data/<name>) into buf; '#' lines
  * are comments, commas and whitespace separate numbers. Returns the count, or

@@ -94,5 +94,5 @@ int main(int argc, char **argv)
     CPG_RUN(test_base_build_report);
     CPG_RUN(test_base_conversion);
     CPG_RUN(test_base_wrap);
-    return cpg_failures != 0;
+    return cpg_test_finish(cpg_failures);
 }

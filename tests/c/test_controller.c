@@ -661,5 +661,5 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_online_learning);
     CPG_RUN(test_controller_determinism);
-    return cpg_failures != 0;
+    return cpg_test_finish(cpg_failures);
 }

@@ -132,8 +132,8 @@ static int test_dmp_rollout_golden(void)
         ey = fmax(ey, fabs(D(ybuf[i]) - buf[3 * i]));
         ed = fmax(ed, fabs(D(ydbuf[i]) - buf[3 * i + 1]));
     }
-    printf("     max |y - ref| = %.3g rad, |ydot - ref| = %.3g rad/s over %zu steps\n", ey, ed,
-           steps);
+    printf("     max |y - ref| = %.3g rad, |ydot - ref| = %.3g rad/s over %lu steps\n", ey, ed,
+           (unsigned long)steps);
     /* the output fields are those of the last step */
     CPG_ENSURE(dmp.y == ybuf[steps - 1] && dmp.ydot == ydbuf[steps - 1]);
     return 0;
@@ -474,5 +474,5 @@ int main(int argc, char **argv)
     CPG_RUN(test_dmp_limit_cycle);
     CPG_RUN(test_dmp_reproduction);
     CPG_RUN(test_dmp_bad_inputs);
-    return cpg_failures != 0;
+    return cpg_test_finish(cpg_failures);
 }

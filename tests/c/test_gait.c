@@ -507,5 +507,5 @@ int main(int argc, char **argv)
     CPG_RUN(test_gait_paper_literal_golden);
     CPG_RUN(test_gait_no_adapt_and_set_omega);
     CPG_RUN(test_gait_bad_inputs);
-    return cpg_failures != 0;
+    return cpg_test_finish(cpg_failures);
 }

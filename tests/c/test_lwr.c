@@ -544,5 +544,5 @@ int main(int argc, char **argv)
     CPG_RUN(test_lwr_update_gate);
     CPG_RUN(test_lwr_learn_off);
     CPG_RUN(test_lwr_bad_inputs);
-    return cpg_failures != 0;
+    return cpg_test_finish(cpg_failures);
 }

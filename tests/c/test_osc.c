@@ -297,5 +297,5 @@ int main(int argc, char **argv)
     CPG_RUN(test_osc_frequency_coupling);
     CPG_RUN(test_osc_update_omega_eq19);
     CPG_RUN(test_osc_bad_inputs);
-    return cpg_failures != 0;
+    return cpg_test_finish(cpg_failures);
 }

@@ -174,5 +174,5 @@ int main(int argc, char **argv)
     CPG_RUN(test_pd_saturation_stats);
     CPG_RUN(test_pd_range_limits);
     CPG_RUN(test_pd_bad_inputs);
-    return cpg_failures != 0;
+    return cpg_test_finish(cpg_failures);
 }
