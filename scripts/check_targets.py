@@ -120,10 +120,46 @@ def main() -> int:
     print()
     for name, ok, detail in targets:
         print("%-4s %-40s %s" % ("PASS" if ok else "FAIL", name, detail))
+    # Why convergence takes the steps it takes: the slope g' = d(pi/T)/d(omega) of the
+    # step-time map at the fixed point, from two fixed-omega walks (adaptation off).
+    # Near it e_{n+1} = (1 - K (1 - g')) e_n (PAPER.md 1.7), so 5 % of the initial error
+    # takes ln(0.05) / ln(1 - K (1 - g')) steps.
+    wf = float(finals.mean())
+    meas = []
+    for w in (wf - 1.0, wf + 1.0):
+        s = sim.Sim(**SOURCE, log=False, omega0=w, adapt=False)
+        s.run(30.0)
+        meas.append(np.pi / float(np.mean(s.summary()["step_times_s"][-40:])))
+    gp = (meas[1] - meas[0]) / 2.0
+    print("\nstep-time map at the fixed point: pi/T = %.2f at omega %.2f, %.2f at %.2f -> g' = %.2f"
+          % (meas[0], wf - 1, meas[1], wf + 1, gp))
+    pred = {}
+    for K in (0.2, 0.5, 0.8):
+        c = 1.0 - K * (1.0 - gp)
+        pred[K] = float(np.log(0.05) / np.log(c)) if 0.0 < c < 1.0 else float("inf")
+    print("predicted steps to 5 %% of the initial error: %s (measured last exits: %s)" % (
+        ", ".join("K %.1f: %.1f" % (k, v) for k, v in pred.items()),
+        ", ".join("K %.1f: %s" % (k, [r["steps_to_5pct"] for r in rows if r["K"] == k]) for k in pred)))
+
+    # Robustness of the fixed point to the standing posture: +-0.02 rad on hip and knee.
+    seeds = []
+    for seed in range(1, 11):
+        s = sim.Sim(**SOURCE, log=False, seed=seed)
+        s.run(a.duration)
+        m = s.summary()
+        seeds.append({"seed": seed, "fell": m["fell"],
+                      "omega_final": float(np.mean(m["omega_per_step"][-FINAL_STEPS:])),
+                      "cot": m["cost_of_transport"], "speed_mps": m["speed_mps"]})
+    ws = np.array([r["omega_final"] for r in seeds])
+    print("standing posture perturbed (seeds 1-10, +-0.02 rad): %d fell; omega* %s rad/s (range %.2f-%.2f, "
+          "spread %.0f %%)" % (sum(r["fell"] for r in seeds), np.round(ws, 2).tolist(), ws.min(), ws.max(),
+                              100 * np.ptp(ws) / ws.mean()))
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps({"runs": rows, "targets": [{"target": n, "pass": bool(o), "detail": d}
                                                             for n, o, d in targets],
                                  "benchmark_realtime_wall_cpu": bench,
+                                 "map_slope_g": gp, "map_points": meas, "predicted_steps_to_5pct": pred,
+                                 "seed_runs": seeds,
                                  "paper_values": a.paper, "duration_s": a.duration}, indent=1) + "\n")
     return 1 if a.strict and not all(o for _, o, _ in targets) else 0
 
