@@ -14,14 +14,17 @@
  *   float phase drifts from the exact one by up to ~2000 * 2.4e-7 = 5e-4 rad in
  *   the worst case (typically 1e-5), moving f by |df/dphi| ~ 1 times that:
  *   y to 1e-4 rad, ydot = omega (z + f) with omega = 6 to 1e-3 rad/s.
- *   Q16.16: LSB 1.5e-5 per operation and table trig/exp (~1e-4): 5e-3 rad.
+ *   Q16.16: each step rounds z by ~1 LSB (1.5e-5), which the z filter
+ *   (rate alpha_z omega dt = 0.15 per step) accumulates to ~1e-4, plus the
+ *   table trig/exp error of f (~3e-4): y to 1e-3 rad, ydot = omega (z + f) to
+ *   6 * 4e-4 = 2.4e-3, bound 1e-2 rad/s.
  * TOL_TEACH: one subtraction and a stable z filter per sample: 1e-5 rad
  *   (float); Q16.16: 2e-3 rad.
  * TOL_CYCLE: two runs from different states on the same limit cycle after the
  *   transient (exp(-12.5 * 2pi) ~ 1e-34) differ by rounding only. */
 #if defined(CPG_FIXED_POINT)
-#define TOL_GOLDEN_Y 5e-3
-#define TOL_GOLDEN_YDOT 5e-2
+#define TOL_GOLDEN_Y 1e-3
+#define TOL_GOLDEN_YDOT 1e-2
 #define TOL_TEACH 2e-3
 #define TOL_CYCLE 1e-3
 #else

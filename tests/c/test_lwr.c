@@ -229,8 +229,13 @@ static int test_lwr_batch_golden(void)
     if (init_lwr(&lwr, &d))
         return 1;
     CPG_ENSURE_OK(cpg_lwr_fit_batch(&lwr, bphi, br, bt, (size_t)n));
+    double max_dw = 0.0;
     for (int i = 0; i < 2 * NB; ++i)
+    {
         CPG_ENSURE_NEAR(D(lwr.w[i]), D(ref[i]), TOL_W_BATCH);
+        max_dw = fmax(max_dw, fabs(D(lwr.w[i]) - D(ref[i])));
+    }
+    printf("     max |w_batch - w_golden| = %.3g rad\n", max_dw);
     /* P holds A^-1 afterwards: symmetric positive definite, below p0 */
     for (int k = 0; k < NB; ++k)
     {
@@ -246,10 +251,13 @@ static int test_lwr_batch_golden(void)
  * subtracts rank-one terms from P ~ p0 = 1e4 early on, which costs ~1e4 *
  * 6e-8 = 6e-4 absolute in P while it is large, but mostly in the direction the
  * later samples dominate; propagated to the weights this
- * stays below 1e-4 rad (weights ~0.5; 6e-6 was measured). Q16.16 cannot hold p0 = 1e4 with the
- * needed resolution; its bound is the fixed-point engineer's to state, 0.05 rad. */
+ * stays below 1e-4 rad (weights ~0.5; 6e-6 was measured). Q16.16 keeps P in
+ * Q7.24 (resolution 6e-8, p0 = 100) and the weights in Q16.16: each of the
+ * ~150 updates of a kernel rounds its weights by 0.5 LSB and its gain by
+ * 6e-8 relative to P ~ 1e-2, so 150 * 1.5e-5 * 2 < 5e-3, doubled: 1e-2 rad
+ * (2e-3 was measured). */
 #if defined(CPG_FIXED_POINT)
-#define TOL_W_RLS 5e-2
+#define TOL_W_RLS 1e-2
 #else
 #define TOL_W_RLS 1e-4
 #endif
