@@ -272,6 +272,33 @@ cpg_scalar cpg_acos(cpg_scalar x)
     return (cpg_scalar)(((uint64_t)u * two_pi_q29 + ((uint64_t)1 << 44)) >> 45);
 }
 
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
+cpg_scalar cpg_fixed_div64(int64_t n, uint32_t d)
+{
+    /* |n| / d by shift-and-subtract on a 32-bit remainder (d < 2^31, so the
+     * remainder never needs 33 bits); 32 bounded steps */
+    const bool neg = n < 0;
+    const uint64_t un = neg ? (uint64_t)(-n) : (uint64_t)n;
+    uint32_t r = (uint32_t)(un >> 32), lo = (uint32_t)un, q = 0;
+    if (r >= d)
+        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX; /* quotient >= 2^32 */
+    if (d == 0x80000000u)
+        q = (r << 1) | (lo >> 31); /* the remainder below would need 33 bits */
+    for (int i = 0; i < 32 && d != 0x80000000u; ++i)
+    {
+        r = (r << 1) | (lo >> 31);
+        lo <<= 1;
+        q <<= 1;
+        if (r >= d)
+        {
+            r -= d;
+            q |= 1u;
+        }
+    }
+    return cpg_sat64(neg ? -(int64_t)q : (int64_t)q);
+}
+#endif
+
 cpg_scalar cpg_fixed_from_float(float x)
 {
     uint32_t u;

@@ -115,6 +115,11 @@ static inline cpg_scalar cpg_mul(cpg_scalar a, cpg_scalar b)
 {
     return cpg_mul_shift(a, b, CPG_FRAC_BITS);
 }
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
+/// Fixed only, Cortex-M0: n / d truncated toward zero and saturated, for
+/// d in [1, 2^31] (src/scalar.c) [raw].
+CPG_API cpg_scalar cpg_fixed_div64(int64_t n, uint32_t d);
+#endif
 /// Fixed only: a * 2^shift / b rounded to nearest (ties away from zero),
 /// saturated; shift = 16 is cpg_div. b = 0 gives the rail of a's sign (0 for
 /// 0/0). shift in [0, 31].
@@ -131,26 +136,7 @@ static inline cpg_scalar cpg_div_shift(cpg_scalar a, cpg_scalar b, int shift)
     }
     n += (n >= 0) ? d / 2 : -(d / 2);
 #if defined(CPG_SCALAR_SPLIT_MULDIV)
-    /* |n| / d by shift-and-subtract on a 32-bit remainder (d < 2^31, so the
-     * remainder never needs 33 bits); 32 bounded steps */
-    const bool neg = n < 0;
-    const uint64_t un = neg ? (uint64_t)(-n) : (uint64_t)n;
-    const uint32_t ud = (uint32_t)d;
-    uint32_t r = (uint32_t)(un >> 32), lo = (uint32_t)un, q = 0;
-    if (r >= ud)
-        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX; /* quotient >= 2^32 */
-    for (int i = 0; i < 32; ++i)
-    {
-        r = (r << 1) | (lo >> 31);
-        lo <<= 1;
-        q <<= 1;
-        if (r >= ud)
-        {
-            r -= ud;
-            q |= 1u;
-        }
-    }
-    return cpg_sat64(neg ? -(int64_t)q : (int64_t)q);
+    return cpg_fixed_div64(n, (uint32_t)d); /* out of line: keeps callers small */
 #else
     return cpg_sat64(n / d);
 #endif
