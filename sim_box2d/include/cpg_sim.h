@@ -15,118 +15,122 @@
 #endif
 
 #ifdef __cplusplus
-extern "C" {
+extern "C"
+{
 #endif
 
-/// Actuation of the joints.
-typedef enum cpg_sim_actuation
-{
-    CPG_SIM_ACT_MOTOR = 0, ///< Revolute-joint motors: max torque |tau|, speed target sign(tau) * large.
-    CPG_SIM_ACT_TORQUE = 1 ///< Equal and opposite body torques (ApplyTorque).
-} cpg_sim_actuation;
+    /// Actuation of the joints.
+    typedef enum cpg_sim_actuation
+    {
+        CPG_SIM_ACT_MOTOR =
+            0, ///< Revolute-joint motors: max torque |tau|, speed target sign(tau) * large.
+        CPG_SIM_ACT_TORQUE = 1 ///< Equal and opposite body torques (ApplyTorque).
+    } cpg_sim_actuation;
 
-/// Status of create/step/run.
-typedef enum cpg_sim_status
-{
-    CPG_SIM_OK = 0,        ///< Running, no fall.
-    CPG_SIM_FELL = 1,      ///< The robot fell; the sim stops advancing.
-    CPG_SIM_ERR_ARG = -1,  ///< Bad argument or configuration.
-    CPG_SIM_ERR_IO = -2,   ///< Demo or model file could not be read.
-    CPG_SIM_ERR_CPG = -3   ///< The libcpg controller returned an error.
-} cpg_sim_status;
+    /// Status of create/step/run.
+    typedef enum cpg_sim_status
+    {
+        CPG_SIM_OK = 0,       ///< Running, no fall.
+        CPG_SIM_FELL = 1,     ///< The robot fell; the sim stops advancing.
+        CPG_SIM_ERR_ARG = -1, ///< Bad argument or configuration.
+        CPG_SIM_ERR_IO = -2,  ///< Demo or model file could not be read.
+        CPG_SIM_ERR_CPG = -3  ///< The libcpg controller returned an error.
+    } cpg_sim_status;
 
-/// Configuration. Start from cpg_sim_default_config(). Strings are copied at create.
-typedef struct cpg_sim_config
-{
-    const char *demo_csv;      ///< Demonstration CSV to learn from (used if model_file is NULL).
-    const char *model_file;    ///< .cpgmodel file (docs/model_format.md), or NULL.
-    double omega0;             ///< Initial frequency estimate [rad/s].
-    double K;                  ///< Frequency-update gain, eq (19) [-].
-    int adapt;                 ///< 1: eq (19) at heel strikes; 0: fixed omega [-].
-    double r0;                 ///< Relative amplitude [-].
-    double y_m_hip;            ///< Run-time hip offset [rad].
-    int y_m_hip_symmetric;     ///< 1: choose y_m_hip so the legs are symmetric at heel strike (overrides y_m_hip).
-    double y_m_knee;           ///< Run-time knee offset [rad].
-    double kp_hip;             ///< [N m/rad]
-    double kp_knee;            ///< [N m/rad]
-    double kd;                 ///< Both joint types [N m s/rad].
-    double tau_max;            ///< Torque limit per joint [N m].
-    int torso_locked;          ///< 1: boom holds torso pitch; 0: free pitch.
-    int actuation;             ///< cpg_sim_actuation.
-    double refractory_s;       ///< Heel strikes closer than this to the previous one are ignored [s].
-    double startup_duration;   ///< Controller start-up move [s] (0: CPG from t = 0).
-    double startup_knee_lift;  ///< [rad]
-    double startup_timeout;    ///< [s]
-    double init_hip;           ///< Standing posture, both legs, robot q [rad].
-    double init_knee;          ///< [rad]
-    unsigned seed;             ///< 0: exact posture; else the posture is perturbed by +-init_noise.
-    double init_noise;         ///< [rad]
-    double torso_mass;         ///< Table I: 1.0 (the text's "about 3 kg" suggests ~2) [kg].
-    double thigh_com;          ///< Thigh COM distance from the hip (not in Table I) [m].
-    double foot_radius;        ///< [m]
-    double friction;           ///< [-]
-    double scale;              ///< Box2D world units per metre [-].
-    int velocity_iterations;   ///< [-]
-    int position_iterations;   ///< [-]
-    double dt;                 ///< [s]
-    double fall_hip_height;    ///< Fall if the hip goes below this [m].
-    int log;                   ///< 1: keep the per-tick log in memory.
-} cpg_sim_config;
+    /// Configuration. Start from cpg_sim_default_config(). Strings are copied at create.
+    typedef struct cpg_sim_config
+    {
+        const char *demo_csv;   ///< Demonstration CSV to learn from (used if model_file is NULL).
+        const char *model_file; ///< .cpgmodel file (docs/model_format.md), or NULL.
+        double omega0;          ///< Initial frequency estimate [rad/s].
+        double K;               ///< Frequency-update gain, eq (19) [-].
+        int adapt;              ///< 1: eq (19) at heel strikes; 0: fixed omega [-].
+        double r0;              ///< Relative amplitude [-].
+        double y_m_hip;         ///< Run-time hip offset [rad].
+        int y_m_hip_symmetric;  ///< 1: choose y_m_hip so the legs are symmetric at heel strike
+                                ///< (overrides y_m_hip).
+        double y_m_knee;        ///< Run-time knee offset [rad].
+        double kp_hip;          ///< [N m/rad]
+        double kp_knee;         ///< [N m/rad]
+        double kd;              ///< Both joint types [N m s/rad].
+        double tau_max;         ///< Torque limit per joint [N m].
+        int torso_locked;       ///< 1: boom holds torso pitch; 0: free pitch.
+        int actuation;          ///< cpg_sim_actuation.
+        double refractory_s; ///< Heel strikes closer than this to the previous one are ignored [s].
+        double startup_duration;  ///< Controller start-up move [s] (0: CPG from t = 0).
+        double startup_knee_lift; ///< [rad]
+        double startup_timeout;   ///< [s]
+        double init_hip;          ///< Standing posture, both legs, robot q [rad].
+        double init_knee;         ///< [rad]
+        unsigned seed;      ///< 0: exact posture; else the posture is perturbed by +-init_noise.
+        double init_noise;  ///< [rad]
+        double torso_mass;  ///< Table I: 1.0 (the text's "about 3 kg" suggests ~2) [kg].
+        double thigh_com;   ///< Thigh COM distance from the hip (not in Table I) [m].
+        double foot_radius; ///< [m]
+        double friction;    ///< [-]
+        double scale;       ///< Box2D world units per metre [-].
+        int velocity_iterations; ///< [-]
+        int position_iterations; ///< [-]
+        double dt;               ///< [s]
+        double fall_hip_height;  ///< Fall if the hip goes below this [m].
+        int log;                 ///< 1: keep the per-tick log in memory.
+    } cpg_sim_config;
 
-/// Instantaneous state.
-typedef struct cpg_sim_state
-{
-    double t;          ///< [s]
-    double q[4];       ///< Joint angles L hip, L knee, R hip, R knee (robot convention) [rad].
-    double qd[4];      ///< [rad/s]
-    double torque[4];  ///< Last applied torques [N m].
-    double hip_x;      ///< [m]
-    double hip_y;      ///< [m]
-    double omega_hat;  ///< [rad/s]
-    int contact[2];    ///< Raw foot contacts L, R.
-    int steps;         ///< Heel strikes [-].
-    int mode;          ///< Controller mode (cpg_mode).
-    int fell;          ///< 1 if fallen.
-} cpg_sim_state;
+    /// Instantaneous state.
+    typedef struct cpg_sim_state
+    {
+        double t;         ///< [s]
+        double q[4];      ///< Joint angles L hip, L knee, R hip, R knee (robot convention) [rad].
+        double qd[4];     ///< [rad/s]
+        double torque[4]; ///< Last applied torques [N m].
+        double hip_x;     ///< [m]
+        double hip_y;     ///< [m]
+        double omega_hat; ///< [rad/s]
+        int contact[2];   ///< Raw foot contacts L, R.
+        int steps;        ///< Heel strikes [-].
+        int mode;         ///< Controller mode (cpg_mode).
+        int fell;         ///< 1 if fallen.
+    } cpg_sim_state;
 
-typedef struct cpg_sim cpg_sim;
+    typedef struct cpg_sim cpg_sim;
 
-/// Defaults: the walking set found by scripts/param_search.py: Table II (r0 0.7,
-/// y_m knee 0.35, Kp 8 / 6) except Kd 0.2 (Table II: 0.05) and a hip offset that
-/// centres the heel-strike posture (Table II: y_m hip 0); omega0 4.78, K 0.5,
-/// tau_max 3, locked torso, motors, dt 1 ms, iterations 8 / 3, scale 10.
-cpg_sim_config cpg_sim_default_config(void);
-/// The defaults with the paper's Table II values exactly (Kd 0.05, y_m hip 0).
-cpg_sim_config cpg_sim_paper_config(void);
-/// Build the robot and the controller (learning from the demo, or reading the model).
-/// @return CPG_SIM_OK or an error; err (may be NULL) receives the message.
-int cpg_sim_create(const cpg_sim_config *cfg, cpg_sim **out, char *err, size_t err_len);
-void cpg_sim_destroy(cpg_sim *sim);
-/// Advance n ticks. @return CPG_SIM_OK, CPG_SIM_FELL, CPG_SIM_ERR_CPG.
-int cpg_sim_step(cpg_sim *sim, long n);
-/// Advance by a duration [s] (rounded to ticks).
-int cpg_sim_run(cpg_sim *sim, double seconds);
-void cpg_sim_get_state(const cpg_sim *sim, cpg_sim_state *out);
-/// Log: rows so far and the fixed number of columns.
-size_t cpg_sim_log_rows(const cpg_sim *sim);
-size_t cpg_sim_log_cols(void);
-/// Column name (NULL if out of range).
-const char *cpg_sim_log_column(size_t i);
-/// Copy rows [first, first + n) row-major into buf (n * cols doubles). @return rows copied.
-size_t cpg_sim_log_copy(const cpg_sim *sim, size_t first, size_t n, double *buf);
-/// Heel-strike events: count and (time [s], leg, step time [s], omega_hat after [rad/s]).
-size_t cpg_sim_events(const cpg_sim *sim, double *buf, size_t max_events);
-/// Summary JSON into buf; returns the length needed (without the NUL).
-size_t cpg_sim_summary_json(const cpg_sim *sim, char *buf, size_t len);
-/// Write the log as CSV. @return CPG_SIM_OK or CPG_SIM_ERR_IO.
-int cpg_sim_write_log(const cpg_sim *sim, const char *path);
-/// The controller's desired angles (robot convention) over one cycle of its limit
-/// cycle: n rows of 4 (L hip, L knee, R hip, R knee), left phase 2 pi i / n (right
-/// leg at +pi), without contacts. @return rows written (0 on error).
-size_t cpg_sim_pattern(const cpg_sim *sim, size_t n, double *q_des);
-/// Model weights in use: n_basis, and 2 n_basis weights per joint type (human convention) [rad].
-int cpg_sim_model_n_basis(const cpg_sim *sim);
-size_t cpg_sim_model_weights(const cpg_sim *sim, int type, double *buf, size_t len);
+    /// Defaults: the walking set found by scripts/param_search.py: Table II (r0 0.7,
+    /// y_m knee 0.35, Kp 8 / 6) except Kd 0.2 (Table II: 0.05) and a hip offset that
+    /// centres the heel-strike posture (Table II: y_m hip 0); omega0 4.78, K 0.5,
+    /// tau_max 3, locked torso, motors, dt 1 ms, iterations 8 / 3, scale 10.
+    cpg_sim_config cpg_sim_default_config(void);
+    /// The defaults with the paper's Table II values exactly (Kd 0.05, y_m hip 0).
+    cpg_sim_config cpg_sim_paper_config(void);
+    /// Build the robot and the controller (learning from the demo, or reading the model).
+    /// @return CPG_SIM_OK or an error; err (may be NULL) receives the message.
+    int cpg_sim_create(const cpg_sim_config *cfg, cpg_sim **out, char *err, size_t err_len);
+    void cpg_sim_destroy(cpg_sim *sim);
+    /// Advance n ticks. @return CPG_SIM_OK, CPG_SIM_FELL, CPG_SIM_ERR_CPG.
+    int cpg_sim_step(cpg_sim *sim, long n);
+    /// Advance by a duration [s] (rounded to ticks).
+    int cpg_sim_run(cpg_sim *sim, double seconds);
+    void cpg_sim_get_state(const cpg_sim *sim, cpg_sim_state *out);
+    /// Log: rows so far and the fixed number of columns.
+    size_t cpg_sim_log_rows(const cpg_sim *sim);
+    size_t cpg_sim_log_cols(void);
+    /// Column name (NULL if out of range).
+    const char *cpg_sim_log_column(size_t i);
+    /// Copy rows [first, first + n) row-major into buf (n * cols doubles). @return rows copied.
+    size_t cpg_sim_log_copy(const cpg_sim *sim, size_t first, size_t n, double *buf);
+    /// Heel-strike events: count and (time [s], leg, step time [s], omega_hat after [rad/s]).
+    size_t cpg_sim_events(const cpg_sim *sim, double *buf, size_t max_events);
+    /// Summary JSON into buf; returns the length needed (without the NUL).
+    size_t cpg_sim_summary_json(const cpg_sim *sim, char *buf, size_t len);
+    /// Write the log as CSV. @return CPG_SIM_OK or CPG_SIM_ERR_IO.
+    int cpg_sim_write_log(const cpg_sim *sim, const char *path);
+    /// The controller's desired angles (robot convention) over one cycle of its limit
+    /// cycle: n rows of 4 (L hip, L knee, R hip, R knee), left phase 2 pi i / n (right
+    /// leg at +pi), without contacts. @return rows written (0 on error).
+    size_t cpg_sim_pattern(const cpg_sim *sim, size_t n, double *q_des);
+    /// Model weights in use: n_basis, and 2 n_basis weights per joint type (human convention)
+    /// [rad].
+    int cpg_sim_model_n_basis(const cpg_sim *sim);
+    size_t cpg_sim_model_weights(const cpg_sim *sim, int type, double *buf, size_t len);
 
 #ifdef __cplusplus
 }

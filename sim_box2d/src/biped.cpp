@@ -14,7 +14,8 @@ constexpr int16 kRobotGroup = -1;
 
 b2Vec2 down(double angle, double len)
 {
-    return b2Vec2(static_cast<float>(len * std::sin(angle)), static_cast<float>(-len * std::cos(angle)));
+    return b2Vec2(static_cast<float>(len * std::sin(angle)),
+                  static_cast<float>(-len * std::cos(angle)));
 }
 } // namespace
 
@@ -40,9 +41,9 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
     ground_->CreateFixture(&gfd);
 
     // Standing posture: both legs alike, torso level, foot bottoms on y = 0 at x = 0.
-    const double th = -hip_q;          // thigh body angle
-    const double sh = th - knee_q;     // shank body angle
-    const double lf = p.l_shank - p.foot_radius;  // knee to foot centre
+    const double th = -hip_q;                    // thigh body angle
+    const double sh = th - knee_q;               // shank body angle
+    const double lf = p.l_shank - p.foot_radius; // knee to foot centre
     const b2Vec2 foot_rel = down(th, p.l_thigh) + down(sh, lf);
     const b2Vec2 hip(-foot_rel.x, -foot_rel.y + static_cast<float>(p.foot_radius + p.lift));
     const b2Vec2 knee = hip + down(th, p.l_thigh);
@@ -61,7 +62,8 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
     for (int leg = 0; leg < kLegs; ++leg)
     {
         b2RevoluteJointDef hj;
-        hj.Initialize(thigh_[leg], torso_, b2Vec2(hip.x * static_cast<float>(S), hip.y * static_cast<float>(S)));
+        hj.Initialize(thigh_[leg], torso_,
+                      b2Vec2(hip.x * static_cast<float>(S), hip.y * static_cast<float>(S)));
         hj.enableLimit = true;
         hj.lowerAngle = static_cast<float>(p.hip_lower);
         hj.upperAngle = static_cast<float>(p.hip_upper);
@@ -69,7 +71,8 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
         hj.maxMotorTorque = dtorq;
         joint_[2 * leg] = static_cast<b2RevoluteJoint *>(world_->CreateJoint(&hj));
         b2RevoluteJointDef kj;
-        kj.Initialize(shank_[leg], thigh_[leg], b2Vec2(knee.x * static_cast<float>(S), knee.y * static_cast<float>(S)));
+        kj.Initialize(shank_[leg], thigh_[leg],
+                      b2Vec2(knee.x * static_cast<float>(S), knee.y * static_cast<float>(S)));
         kj.enableLimit = true;
         kj.lowerAngle = static_cast<float>(p.knee_lower);
         kj.upperAngle = static_cast<float>(p.knee_upper);
@@ -96,7 +99,7 @@ b2Body *Biped::make_link(b2Vec2 origin_m, double half_w, double len, bool foot, 
     bd.position.Set(origin_m.x * static_cast<float>(S), origin_m.y * static_cast<float>(S));
     b2Body *b = world_->CreateBody(&bd);
     b2FixtureDef fd;
-    fd.density = 1.0f;  // overwritten by set_mass; a density of 0 would mean mass 0
+    fd.density = 1.0f; // overwritten by set_mass; a density of 0 would mean mass 0
     fd.friction = static_cast<float>(p_.friction);
     fd.restitution = static_cast<float>(p_.restitution);
     fd.filter.groupIndex = kRobotGroup;
@@ -154,7 +157,8 @@ void Biped::step()
         {
             // the solver applies exactly |tau| toward the (unreachable) speed target
             jt->SetMaxMotorTorque(static_cast<float>(std::fabs(t)));
-            jt->SetMotorSpeed(static_cast<float>(t > 0.0 ? p_.motor_speed : (t < 0.0 ? -p_.motor_speed : 0.0)));
+            jt->SetMotorSpeed(
+                static_cast<float>(t > 0.0 ? p_.motor_speed : (t < 0.0 ? -p_.motor_speed : 0.0)));
         }
         else
         {
@@ -189,7 +193,8 @@ std::array<bool, 2> Biped::foot_contacts() const
         for (const b2ContactEdge *e = shank_[leg]->GetContactList(); e; e = e->next)
         {
             const b2Contact *k = e->contact;
-            if (k->IsTouching() && (k->GetFixtureA() == foot_[leg] || k->GetFixtureB() == foot_[leg]))
+            if (k->IsTouching() &&
+                (k->GetFixtureA() == foot_[leg] || k->GetFixtureB() == foot_[leg]))
                 c[leg] = true;
         }
     return c;
@@ -202,17 +207,30 @@ bool Biped::non_foot_contact() const
         const b2Contact *k = e->contact;
         if (!k->IsTouching())
             continue;
-        const b2Fixture *f = k->GetFixtureA()->GetBody() == ground_ ? k->GetFixtureB() : k->GetFixtureA();
+        const b2Fixture *f =
+            k->GetFixtureA()->GetBody() == ground_ ? k->GetFixtureB() : k->GetFixtureA();
         if (f != foot_[0] && f != foot_[1])
             return true;
     }
     return false;
 }
 
-double Biped::hip_x() const { return torso_->GetPosition().x / p_.scale; }
-double Biped::hip_y() const { return torso_->GetPosition().y / p_.scale; }
-double Biped::hip_vx() const { return torso_->GetLinearVelocity().x / p_.scale; }
-double Biped::torso_angle() const { return torso_->GetAngle(); }
+double Biped::hip_x() const
+{
+    return torso_->GetPosition().x / p_.scale;
+}
+double Biped::hip_y() const
+{
+    return torso_->GetPosition().y / p_.scale;
+}
+double Biped::hip_vx() const
+{
+    return torso_->GetLinearVelocity().x / p_.scale;
+}
+double Biped::torso_angle() const
+{
+    return torso_->GetAngle();
+}
 
 double Biped::foot_x(int leg) const
 {
@@ -226,9 +244,18 @@ double Biped::foot_y(int leg) const
     return shank_[leg]->GetWorldPoint(b2Vec2(0.0f, static_cast<float>(-lf))).y / p_.scale;
 }
 
-double Biped::knee_x(int leg) const { return shank_[leg]->GetPosition().x / p_.scale; }
-double Biped::knee_y(int leg) const { return shank_[leg]->GetPosition().y / p_.scale; }
-double Biped::shank_angle(int leg) const { return shank_[leg]->GetAngle(); }
+double Biped::knee_x(int leg) const
+{
+    return shank_[leg]->GetPosition().x / p_.scale;
+}
+double Biped::knee_y(int leg) const
+{
+    return shank_[leg]->GetPosition().y / p_.scale;
+}
+double Biped::shank_angle(int leg) const
+{
+    return shank_[leg]->GetAngle();
+}
 
 double Biped::total_mass() const
 {
@@ -240,7 +267,9 @@ double Biped::total_mass() const
 
 void Biped::link_mass(int i, double *m, double *I_com, double *c) const
 {
-    const b2Body *b = i == 0 ? torso_ : (i == 1 ? thigh_[0] : (i == 2 ? shank_[0] : (i == 3 ? thigh_[1] : shank_[1])));
+    const b2Body *b =
+        i == 0 ? torso_
+               : (i == 1 ? thigh_[0] : (i == 2 ? shank_[0] : (i == 3 ? thigh_[1] : shank_[1])));
     const double S = p_.scale;
     const b2Vec2 lc = b->GetLocalCenter();
     *m = b->GetMass();

@@ -32,23 +32,23 @@ namespace cpgsim
 /// Robot and world parameters (SI units).
 struct BipedParams
 {
-    double m_torso = 1.0, m_thigh = 0.43, m_shank = 0.05;            ///< Table I [kg]
-    double l_torso = 0.01, l_thigh = 0.2, l_shank = 0.2;             ///< Table I [m]
-    double I_torso = 4.33e-4, I_thigh = 4.29e-4, I_shank = 1.75e-4;  ///< about the COM [kg m^2]
-    double c_thigh = 0.1, c_shank = 0.1;  ///< COM distance from the proximal joint [m]
-    double foot_radius = 0.01;            ///< [m]; the foot bottom is l_shank from the knee
-    double friction = 1.0;                ///< Coulomb coefficient, foot and ground [-]
-    double restitution = 0.0;             ///< [-]
-    double gravity = 9.81;                ///< [m/s^2]
-    double scale = 10.0;                  ///< Box2D world units per metre [-]
-    bool torso_locked = true;             ///< Boom holds the torso pitch (x, y free).
-    double hip_lower = -2.0, hip_upper = 2.0;   ///< hip limits, robot q [rad]
-    double knee_lower = 0.0, knee_upper = 2.6;  ///< knee limits: no hyperextension [rad]
-    bool use_motors = true;               ///< true: joint motors; false: ApplyTorque pairs
-    double motor_speed = 1000.0;          ///< motor speed target magnitude [rad/s]
-    int velocity_iterations = 8, position_iterations = 3;  ///< solver iterations [-]
-    double dt = 0.001;                    ///< [s]
-    double lift = 0.0;                    ///< initial height of the foot bottoms above ground (tests) [m]
+    double m_torso = 1.0, m_thigh = 0.43, m_shank = 0.05;           ///< Table I [kg]
+    double l_torso = 0.01, l_thigh = 0.2, l_shank = 0.2;            ///< Table I [m]
+    double I_torso = 4.33e-4, I_thigh = 4.29e-4, I_shank = 1.75e-4; ///< about the COM [kg m^2]
+    double c_thigh = 0.1, c_shank = 0.1;       ///< COM distance from the proximal joint [m]
+    double foot_radius = 0.01;                 ///< [m]; the foot bottom is l_shank from the knee
+    double friction = 1.0;                     ///< Coulomb coefficient, foot and ground [-]
+    double restitution = 0.0;                  ///< [-]
+    double gravity = 9.81;                     ///< [m/s^2]
+    double scale = 10.0;                       ///< Box2D world units per metre [-]
+    bool torso_locked = true;                  ///< Boom holds the torso pitch (x, y free).
+    double hip_lower = -2.0, hip_upper = 2.0;  ///< hip limits, robot q [rad]
+    double knee_lower = 0.0, knee_upper = 2.6; ///< knee limits: no hyperextension [rad]
+    bool use_motors = true;                    ///< true: joint motors; false: ApplyTorque pairs
+    double motor_speed = 1000.0;               ///< motor speed target magnitude [rad/s]
+    int velocity_iterations = 8, position_iterations = 3; ///< solver iterations [-]
+    double dt = 0.001;                                    ///< [s]
+    double lift = 0.0; ///< initial height of the foot bottoms above ground (tests) [m]
 };
 
 /// Joint order as cpg_joint: L hip, L knee, R hip, R knee. Leg order L, R.
@@ -66,21 +66,21 @@ class Biped
     /// One Box2D step of dt.
     void step();
 
-    std::array<double, 4> joint_angles() const;      ///< robot q [rad]
-    std::array<double, 4> joint_speeds() const;      ///< robot qd [rad/s]
-    std::array<bool, 2> foot_contacts() const;       ///< raw, touching the ground
+    std::array<double, 4> joint_angles() const; ///< robot q [rad]
+    std::array<double, 4> joint_speeds() const; ///< robot qd [rad/s]
+    std::array<bool, 2> foot_contacts() const;  ///< raw, touching the ground
     /// True if a shape other than a foot touches the ground.
     bool non_foot_contact() const;
-    double hip_x() const;                             ///< [m]
-    double hip_y() const;                             ///< [m]
-    double hip_vx() const;                            ///< [m/s]
-    double torso_angle() const;                       ///< [rad]
-    double foot_x(int leg) const;                     ///< foot centre [m]
-    double foot_y(int leg) const;                     ///< foot centre [m]
-    double knee_x(int leg) const;                     ///< [m]
-    double knee_y(int leg) const;                     ///< [m]
-    double shank_angle(int leg) const;                ///< body angle [rad]
-    double total_mass() const;                        ///< [kg]
+    double hip_x() const;              ///< [m]
+    double hip_y() const;              ///< [m]
+    double hip_vx() const;             ///< [m/s]
+    double torso_angle() const;        ///< [rad]
+    double foot_x(int leg) const;      ///< foot centre [m]
+    double foot_y(int leg) const;      ///< foot centre [m]
+    double knee_x(int leg) const;      ///< [m]
+    double knee_y(int leg) const;      ///< [m]
+    double shank_angle(int leg) const; ///< body angle [rad]
+    double total_mass() const;         ///< [kg]
     /// Mass [kg], COM inertia [kg m^2] and COM distance from the body origin [m]
     /// of link i (0 torso, 1 L thigh, 2 L shank, 3 R thigh, 4 R shank), read
     /// back from Box2D.

@@ -60,7 +60,8 @@ std::vector<double> fourier_fit(const std::vector<double> &t, const std::vector<
         for (int a = 0; a < p; ++a)
         {
             for (int b = 0; b < p; ++b)
-                A[static_cast<size_t>(a * (p + 1) + b)] += row[static_cast<size_t>(a)] * row[static_cast<size_t>(b)];
+                A[static_cast<size_t>(a * (p + 1) + b)] +=
+                    row[static_cast<size_t>(a)] * row[static_cast<size_t>(b)];
             A[static_cast<size_t>(a * (p + 1) + p)] += row[static_cast<size_t>(a)] * y[i];
         }
     }
@@ -68,12 +69,14 @@ std::vector<double> fourier_fit(const std::vector<double> &t, const std::vector<
     {
         int piv = c;
         for (int r = c + 1; r < p; ++r)
-            if (std::fabs(A[static_cast<size_t>(r * (p + 1) + c)]) > std::fabs(A[static_cast<size_t>(piv * (p + 1) + c)]))
+            if (std::fabs(A[static_cast<size_t>(r * (p + 1) + c)]) >
+                std::fabs(A[static_cast<size_t>(piv * (p + 1) + c)]))
                 piv = r;
         if (std::fabs(A[static_cast<size_t>(piv * (p + 1) + c)]) < 1e-12)
             throw std::runtime_error("demo: singular Fourier fit");
         for (int b = 0; b <= p; ++b)
-            std::swap(A[static_cast<size_t>(c * (p + 1) + b)], A[static_cast<size_t>(piv * (p + 1) + b)]);
+            std::swap(A[static_cast<size_t>(c * (p + 1) + b)],
+                      A[static_cast<size_t>(piv * (p + 1) + b)]);
         const double d = A[static_cast<size_t>(c * (p + 1) + c)];
         for (int b = 0; b <= p; ++b)
             A[static_cast<size_t>(c * (p + 1) + b)] /= d;
@@ -82,7 +85,8 @@ std::vector<double> fourier_fit(const std::vector<double> &t, const std::vector<
             {
                 const double f = A[static_cast<size_t>(r * (p + 1) + c)];
                 for (int b = 0; b <= p; ++b)
-                    A[static_cast<size_t>(r * (p + 1) + b)] -= f * A[static_cast<size_t>(c * (p + 1) + b)];
+                    A[static_cast<size_t>(r * (p + 1) + b)] -=
+                        f * A[static_cast<size_t>(c * (p + 1) + b)];
             }
     }
     std::vector<double> coef(static_cast<size_t>(p));
@@ -96,7 +100,8 @@ double fourier_eval(const std::vector<double> &c, double w0, double t)
     double v = c[0];
     const int n_harm = static_cast<int>(c.size() - 1) / 2;
     for (int k = 1; k <= n_harm; ++k)
-        v += c[static_cast<size_t>(2 * k - 1)] * std::cos(k * w0 * t) + c[static_cast<size_t>(2 * k)] * std::sin(k * w0 * t);
+        v += c[static_cast<size_t>(2 * k - 1)] * std::cos(k * w0 * t) +
+             c[static_cast<size_t>(2 * k)] * std::sin(k * w0 * t);
     return v;
 }
 
@@ -134,7 +139,8 @@ Demo load_demo(const std::string &csv_path, int n_harm, double rate_hz)
                     c_knee = i;
             }
             if (c_t < 0 || c_hip < 0 || c_knee < 0)
-                throw std::runtime_error("demo CSV '" + csv_path + "' needs columns time_s, hip_deg, knee_deg");
+                throw std::runtime_error("demo CSV '" + csv_path +
+                                         "' needs columns time_s, hip_deg, knee_deg");
             continue;
         }
         const int need = std::max(c_t, std::max(c_hip, c_knee));
@@ -213,14 +219,16 @@ Model learn_model(const Demo &demo, const std::string &source, int n_basis)
             for (size_t i = 0; i < n; ++i)
             {
                 const double y0 = y[i];
-                const double y1 = y[(i + 1) % n];  // periodic forward difference
+                const double y1 = y[(i + 1) % n]; // periodic forward difference
                 cpg_scalar f;
                 check(cpg_dmp_teach(&dmp, cpg_from_float(static_cast<float>(y0)),
-                                    cpg_from_float(static_cast<float>((y1 - y0) / demo.dt)), omega, dt, &f),
+                                    cpg_from_float(static_cast<float>((y1 - y0) / demo.dt)), omega,
+                                    dt, &f),
                       "dmp teach");
                 if (p == periods - 1)
                 {
-                    phi[i] = cpg_from_float(static_cast<float>(2.0 * kPi * static_cast<double>(i) / static_cast<double>(n)));
+                    phi[i] = cpg_from_float(static_cast<float>(2.0 * kPi * static_cast<double>(i) /
+                                                               static_cast<double>(n)));
                     r[i] = cpg_from_float(1.0f);
                     target[i] = f;
                 }
@@ -243,7 +251,8 @@ Model learn_model(const Demo &demo, const std::string &source, int n_basis)
         for (int p = 0; p < periods; ++p)
             for (size_t i = 0; i < n; ++i)
             {
-                osc.phi = cpg_from_float(static_cast<float>(2.0 * kPi * static_cast<double>(i) / static_cast<double>(n)));
+                osc.phi = cpg_from_float(static_cast<float>(2.0 * kPi * static_cast<double>(i) /
+                                                            static_cast<double>(n)));
                 check(cpg_dmp_step(&run, &osc, dt), "dmp step");
                 if (p == periods - 1)
                 {
@@ -277,13 +286,15 @@ Model read_model(const std::string &path)
         std::istringstream is(line);
         std::string key;
         is >> key;
-        auto rest = [&]() {
+        auto rest = [&]()
+        {
             std::string r;
             std::getline(is, r);
             const size_t b = r.find_first_not_of(" \t");
             return b == std::string::npos ? std::string() : r.substr(b);
         };
-        auto num = [&](const char *what) {
+        auto num = [&](const char *what)
+        {
             std::string tok;
             if (!(is >> tok))
                 throw std::runtime_error("model: missing value for " + std::string(what));
@@ -358,8 +369,9 @@ Model read_model(const std::string &path)
             while (is >> tok)
                 w.push_back(to_num(tok, "w"));
             if (static_cast<int>(w.size()) != 2 * m.n_basis)
-                throw std::runtime_error("model: joint " + name + " has " + std::to_string(w.size()) +
-                                         " weights, expected " + std::to_string(2 * m.n_basis));
+                throw std::runtime_error("model: joint " + name + " has " +
+                                         std::to_string(w.size()) + " weights, expected " +
+                                         std::to_string(2 * m.n_basis));
             m.w[static_cast<size_t>(type)] = w;
             has_joint[type] = true;
         }
@@ -370,7 +382,8 @@ Model read_model(const std::string &path)
         throw std::runtime_error("model: missing 'end'");
     if (!has_basis || !has_h || !has_period || !has_joint[0] || !has_joint[1] || !has_alpha ||
         !has_beta || !has_kernel)
-        throw std::runtime_error("model: missing key (need period_s, alpha_z, beta_z, kernel, n_basis, h, joint hip, joint knee)");
+        throw std::runtime_error("model: missing key (need period_s, alpha_z, beta_z, kernel, "
+                                 "n_basis, h, joint hip, joint knee)");
     if (!(m.period_s > 0.0) || !(m.h > 0.0) || !(m.alpha_z > 0.0) || !(m.beta_z > 0.0))
         throw std::runtime_error("model: period_s, h, alpha_z, beta_z must be > 0");
     if (m.omega_demo <= 0.0)

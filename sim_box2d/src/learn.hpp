@@ -19,25 +19,26 @@ namespace cpgsim
 /// Hip and knee patterns in the human sign convention (flexion +).
 struct Model
 {
-    std::string source;            ///< where it came from
-    std::string learner;           ///< "batch" (learned here) or the file's value
-    double period_s = 0.0;         ///< demonstration period [s]
-    double omega_demo = 0.0;       ///< 2 pi / period_s [rad/s]
-    double alpha_z = 25.0, beta_z = 6.25;  ///< [-]
+    std::string source;                   ///< where it came from
+    std::string learner;                  ///< "batch" (learned here) or the file's value
+    double period_s = 0.0;                ///< demonstration period [s]
+    double omega_demo = 0.0;              ///< 2 pi / period_s [rad/s]
+    double alpha_z = 25.0, beta_z = 6.25; ///< [-]
     cpg_kernel kernel = CPG_KERNEL_VON_MISES;
-    int n_basis = 25;              ///< [-]
-    double h = 62.5;               ///< kernel width [-] or [1/rad^2]
-    std::array<double, 2> y_m{};   ///< demo mean per joint type [rad]
-    std::array<std::vector<double>, 2> w;  ///< 2 n_basis weights per joint type [rad]
-    double fit_rms[2] = {0.0, 0.0};  ///< DMP reproduction rms vs the Fourier fit (learned here) [rad]
+    int n_basis = 25;                     ///< [-]
+    double h = 62.5;                      ///< kernel width [-] or [1/rad^2]
+    std::array<double, 2> y_m{};          ///< demo mean per joint type [rad]
+    std::array<std::vector<double>, 2> w; ///< 2 n_basis weights per joint type [rad]
+    double fit_rms[2] = {0.0,
+                         0.0}; ///< DMP reproduction rms vs the Fourier fit (learned here) [rad]
 };
 
 /// One demonstration cycle, resampled: samples of one period, time step dt.
 struct Demo
 {
-    double period_s = 0.0;                    ///< [s]
-    double dt = 0.0;                          ///< [s]
-    std::array<std::vector<double>, 2> y;     ///< hip, knee over one period [rad]
+    double period_s = 0.0;                ///< [s]
+    double dt = 0.0;                      ///< [s]
+    std::array<std::vector<double>, 2> y; ///< hip, knee over one period [rad]
 };
 
 /// Read the CSV, drop the duplicated last sample (phase 100 %), fit n_harm

@@ -13,7 +13,8 @@ const char *kDefaultDemo = "data/gait/opensim_subject01_walk_right_cycle.csv";
 
 void usage(FILE *f)
 {
-    std::fprintf(f,
+    std::fprintf(
+        f,
         "usage: sim_box2d [options]\n"
         "Walk the planar 5-link biped (Nakanishi et al. 2004, Table I) in Box2D on the libcpg\n"
         "controller at 1 kHz: stand still, start-up step, CPG with phase reset and frequency\n"
@@ -34,7 +35,8 @@ void usage(FILE *f)
         "  --paper             Table II exactly (Kd 0.05, y_m hip 0); the defaults use Kd 0.2 and\n"
         "                      --ym-hip sym, the walking set of scripts/param_search.py\n"
         "  --r0 R --ym-hip RAD|sym --ym-knee RAD --kp-hip G --kp-knee G --kd G   CPG/PD\n"
-        "                      (defaults 0.7, sym, 0.35, 8, 6, 0.2; sym centres the heel-strike posture)\n"
+        "                      (defaults 0.7, sym, 0.35, 8, 6, 0.2; sym centres the heel-strike "
+        "posture)\n"
         "  --startup S --knee-lift RAD --startup-timeout S   start-up move (0.5, 0.4, 0.5)\n"
         "  --refractory S      ignore heel strikes closer than S to the previous (0.1)\n"
         "  --init-hip RAD --init-knee RAD   standing posture, robot convention (0, 0)\n"
@@ -66,7 +68,8 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; ++i)
     {
         const std::string a = argv[i];
-        auto val = [&]() -> const char * {
+        auto val = [&]() -> const char *
+        {
             if (i + 1 >= argc)
             {
                 std::fprintf(stderr, "sim_box2d: %s needs a value\n", a.c_str());
@@ -74,7 +77,8 @@ int main(int argc, char **argv)
             }
             return argv[++i];
         };
-        auto dval = [&]() {
+        auto dval = [&]()
+        {
             const char *s = val();
             double v;
             if (!num(s, &v))
@@ -89,14 +93,22 @@ int main(int argc, char **argv)
             usage(stdout);
             return 0;
         }
-        else if (a == "--duration") duration = dval();
-        else if (a == "--K") c.K = dval();
-        else if (a == "--omega0") c.omega0 = dval();
-        else if (a == "--no-adapt") c.adapt = 0;
-        else if (a == "--demo") demo = val();
-        else if (a == "--model") model = val();
-        else if (a == "--log") log_path = val();
-        else if (a == "--summary") summary_path = val();
+        else if (a == "--duration")
+            duration = dval();
+        else if (a == "--K")
+            c.K = dval();
+        else if (a == "--omega0")
+            c.omega0 = dval();
+        else if (a == "--no-adapt")
+            c.adapt = 0;
+        else if (a == "--demo")
+            demo = val();
+        else if (a == "--model")
+            model = val();
+        else if (a == "--log")
+            log_path = val();
+        else if (a == "--summary")
+            summary_path = val();
         else if (a == "--seed")
         {
             const double v = dval();
@@ -107,7 +119,8 @@ int main(int argc, char **argv)
             }
             c.seed = static_cast<unsigned>(v);
         }
-        else if (a == "--init-noise") c.init_noise = dval();
+        else if (a == "--init-noise")
+            c.init_noise = dval();
         else if (a == "--torso")
         {
             const std::string v = val();
@@ -118,7 +131,8 @@ int main(int argc, char **argv)
             }
             c.torso_locked = v == "locked";
         }
-        else if (a == "--tau-max") c.tau_max = dval();
+        else if (a == "--tau-max")
+            c.tau_max = dval();
         else if (a == "--actuation")
         {
             const std::string v = val();
@@ -129,7 +143,8 @@ int main(int argc, char **argv)
             }
             c.actuation = v == "motor" ? CPG_SIM_ACT_MOTOR : CPG_SIM_ACT_TORQUE;
         }
-        else if (a == "--r0") c.r0 = dval();
+        else if (a == "--r0")
+            c.r0 = dval();
         else if (a == "--ym-hip")
         {
             if (i + 1 < argc && std::string(argv[i + 1]) == "sym")
@@ -143,23 +158,40 @@ int main(int argc, char **argv)
                 c.y_m_hip_symmetric = 0;
             }
         }
-        else if (a == "--ym-knee") c.y_m_knee = dval();
-        else if (a == "--kp-hip") c.kp_hip = dval();
-        else if (a == "--kp-knee") c.kp_knee = dval();
-        else if (a == "--kd") c.kd = dval();
-        else if (a == "--startup") c.startup_duration = dval();
-        else if (a == "--refractory") c.refractory_s = dval();
-        else if (a == "--knee-lift") c.startup_knee_lift = dval();
-        else if (a == "--startup-timeout") c.startup_timeout = dval();
-        else if (a == "--init-hip") c.init_hip = dval();
-        else if (a == "--init-knee") c.init_knee = dval();
-        else if (a == "--foot-radius") c.foot_radius = dval();
-        else if (a == "--torso-mass") c.torso_mass = dval();
-        else if (a == "--thigh-com") c.thigh_com = dval();
-        else if (a == "--friction") c.friction = dval();
-        else if (a == "--scale") c.scale = dval();
-        else if (a == "--dt") c.dt = dval();
-        else if (a == "--fall-height") c.fall_hip_height = dval();
+        else if (a == "--ym-knee")
+            c.y_m_knee = dval();
+        else if (a == "--kp-hip")
+            c.kp_hip = dval();
+        else if (a == "--kp-knee")
+            c.kp_knee = dval();
+        else if (a == "--kd")
+            c.kd = dval();
+        else if (a == "--startup")
+            c.startup_duration = dval();
+        else if (a == "--refractory")
+            c.refractory_s = dval();
+        else if (a == "--knee-lift")
+            c.startup_knee_lift = dval();
+        else if (a == "--startup-timeout")
+            c.startup_timeout = dval();
+        else if (a == "--init-hip")
+            c.init_hip = dval();
+        else if (a == "--init-knee")
+            c.init_knee = dval();
+        else if (a == "--foot-radius")
+            c.foot_radius = dval();
+        else if (a == "--torso-mass")
+            c.torso_mass = dval();
+        else if (a == "--thigh-com")
+            c.thigh_com = dval();
+        else if (a == "--friction")
+            c.friction = dval();
+        else if (a == "--scale")
+            c.scale = dval();
+        else if (a == "--dt")
+            c.dt = dval();
+        else if (a == "--fall-height")
+            c.fall_hip_height = dval();
         else if (a == "--iterations")
         {
             const char *s = val();
@@ -169,8 +201,10 @@ int main(int argc, char **argv)
                 return 2;
             }
         }
-        else if (a == "--quiet") quiet = true;
-        else if (a == "--paper") continue;
+        else if (a == "--quiet")
+            quiet = true;
+        else if (a == "--paper")
+            continue;
         else
         {
             std::fprintf(stderr, "sim_box2d: unknown option '%s' (see --help)\n", a.c_str());
@@ -207,7 +241,8 @@ int main(int argc, char **argv)
         {
             cpg_sim_state s;
             cpg_sim_get_state(sim, &s);
-            std::fprintf(stderr, "\rsim_box2d: t = %6.1f / %.1f s, steps %4d, omega %.3f rad/s, x %.2f m",
+            std::fprintf(stderr,
+                         "\rsim_box2d: t = %6.1f / %.1f s, steps %4d, omega %.3f rad/s, x %.2f m",
                          s.t, duration, s.steps, s.omega_hat, s.hip_x);
         }
     }

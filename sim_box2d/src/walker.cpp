@@ -13,27 +13,29 @@ namespace cpgsim
 {
 
 const char *const kLogColumns[] = {
-    "t",
-    "q_lhip", "q_lknee", "q_rhip", "q_rknee",
-    "qd_lhip", "qd_lknee", "qd_rhip", "qd_rknee",
-    "qdes_lhip", "qdes_lknee", "qdes_rhip", "qdes_rknee",
-    "qddes_lhip", "qddes_lknee", "qddes_rhip", "qddes_rknee",
-    "tau_lhip", "tau_lknee", "tau_rhip", "tau_rknee",
-    "phi_l", "phi_r", "omega_hat",
-    "contact_l", "contact_r", "heel_strike", "mode",
-    "hip_x", "hip_y", "hip_vx", "torso_angle",
-    "knee_lx", "knee_ly", "knee_rx", "knee_ry",
-    "foot_lx", "foot_ly", "foot_rx", "foot_ry",
+    "t",          "q_lhip",      "q_lknee",     "q_rhip",     "q_rknee",     "qd_lhip",
+    "qd_lknee",   "qd_rhip",     "qd_rknee",    "qdes_lhip",  "qdes_lknee",  "qdes_rhip",
+    "qdes_rknee", "qddes_lhip",  "qddes_lknee", "qddes_rhip", "qddes_rknee", "tau_lhip",
+    "tau_lknee",  "tau_rhip",    "tau_rknee",   "phi_l",      "phi_r",       "omega_hat",
+    "contact_l",  "contact_r",   "heel_strike", "mode",       "hip_x",       "hip_y",
+    "hip_vx",     "torso_angle", "knee_lx",     "knee_ly",    "knee_rx",     "knee_ry",
+    "foot_lx",    "foot_ly",     "foot_rx",     "foot_ry",
 };
 const size_t kLogCols = sizeof kLogColumns / sizeof kLogColumns[0];
 
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kPendulumOmega = 7.874;  // eq (21), ratio l_human/l_robot (PAPER.md 2 #3)
+constexpr double kPendulumOmega = 7.874; // eq (21), ratio l_human/l_robot (PAPER.md 2 #3)
 
-cpg_scalar S(double v) { return cpg_from_float(static_cast<float>(v)); }
-double D(cpg_scalar v) { return static_cast<double>(cpg_to_float(v)); }
+cpg_scalar S(double v)
+{
+    return cpg_from_float(static_cast<float>(v));
+}
+double D(cpg_scalar v)
+{
+    return static_cast<double>(cpg_to_float(v));
+}
 
 std::string jnum(double v)
 {
@@ -94,12 +96,13 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
     }
     cfg_.demo_csv = nullptr;
     cfg_.model_file = nullptr;
-    if (!(cfg.dt > 0.0 && cfg.dt <= 0.02) || !(cfg.omega0 > 0.0) || !(cfg.K >= 0.0 && cfg.K <= 1.0) ||
-        !(cfg.tau_max > 0.0) || !(cfg.r0 >= 0.0) || !(cfg.kp_hip >= 0.0) || !(cfg.kp_knee >= 0.0) ||
-        !(cfg.kd >= 0.0) || (cfg.actuation != CPG_SIM_ACT_MOTOR && cfg.actuation != CPG_SIM_ACT_TORQUE) ||
-        !(cfg.init_noise >= 0.0) || !(cfg.startup_duration >= 0.0) || !(cfg.startup_timeout >= 0.0) ||
-        !(cfg.refractory_s >= 0.0) ||
-        !(cfg.torso_mass > 0.0) || !(cfg.thigh_com >= 0.0 && cfg.thigh_com <= 0.2))
+    if (!(cfg.dt > 0.0 && cfg.dt <= 0.02) || !(cfg.omega0 > 0.0) ||
+        !(cfg.K >= 0.0 && cfg.K <= 1.0) || !(cfg.tau_max > 0.0) || !(cfg.r0 >= 0.0) ||
+        !(cfg.kp_hip >= 0.0) || !(cfg.kp_knee >= 0.0) || !(cfg.kd >= 0.0) ||
+        (cfg.actuation != CPG_SIM_ACT_MOTOR && cfg.actuation != CPG_SIM_ACT_TORQUE) ||
+        !(cfg.init_noise >= 0.0) || !(cfg.startup_duration >= 0.0) ||
+        !(cfg.startup_timeout >= 0.0) || !(cfg.refractory_s >= 0.0) || !(cfg.torso_mass > 0.0) ||
+        !(cfg.thigh_com >= 0.0 && cfg.thigh_com <= 0.2))
         throw std::invalid_argument("configuration value out of range");
 
     bp_.m_torso = cfg.torso_mass;
@@ -238,7 +241,7 @@ int Walker::step(long n)
             if (in)
                 shift_max_ = std::max(shift_max_, std::fabs(xc - slip_ref_));
             if (in && contact_prev_)
-                slip_sum_ += std::fabs(xc - xc_prev_);  // sliding while touching
+                slip_sum_ += std::fabs(xc - xc_prev_); // sliding while touching
             contact_prev_ = in;
             xc_prev_ = xc;
         }
@@ -257,7 +260,8 @@ int Walker::step(long n)
             const long late = e.t_step > 0.0 ? static_cast<long>(0.3 * e.t_step / dt) : 0;
             double acc = 0.0;
             for (long k = 0; k < late && k < kRing; ++k)
-                acc += knee_ring_[static_cast<size_t>(leg)][static_cast<size_t>((tick_ - k + kRing) % kRing)];
+                acc += knee_ring_[static_cast<size_t>(leg)]
+                                 [static_cast<size_t>((tick_ - k + kRing) % kRing)];
             e.knee_late_swing = late > 0 ? acc / static_cast<double>(late) : NAN;
             events_.push_back(e);
             steps_ = static_cast<int>(out.steps);
@@ -271,17 +275,45 @@ int Walker::step(long n)
         {
             const double row[] = {
                 t,
-                q[0], q[1], q[2], q[3],
-                qd[0], qd[1], qd[2], qd[3],
-                D(out.q_des[0]), D(out.q_des[1]), D(out.q_des[2]), D(out.q_des[3]),
-                D(out.qd_des[0]), D(out.qd_des[1]), D(out.qd_des[2]), D(out.qd_des[3]),
-                tau_[0], tau_[1], tau_[2], tau_[3],
-                D(out.phi[0]), D(out.phi[2]), omega_hat_,
-                c[0] ? 1.0 : 0.0, c[1] ? 1.0 : 0.0, static_cast<double>(out.heel_strike),
+                q[0],
+                q[1],
+                q[2],
+                q[3],
+                qd[0],
+                qd[1],
+                qd[2],
+                qd[3],
+                D(out.q_des[0]),
+                D(out.q_des[1]),
+                D(out.q_des[2]),
+                D(out.q_des[3]),
+                D(out.qd_des[0]),
+                D(out.qd_des[1]),
+                D(out.qd_des[2]),
+                D(out.qd_des[3]),
+                tau_[0],
+                tau_[1],
+                tau_[2],
+                tau_[3],
+                D(out.phi[0]),
+                D(out.phi[2]),
+                omega_hat_,
+                c[0] ? 1.0 : 0.0,
+                c[1] ? 1.0 : 0.0,
+                static_cast<double>(out.heel_strike),
                 static_cast<double>(out.mode),
-                biped_->hip_x(), biped_->hip_y(), biped_->hip_vx(), biped_->torso_angle(),
-                biped_->knee_x(0), biped_->knee_y(0), biped_->knee_x(1), biped_->knee_y(1),
-                biped_->foot_x(0), biped_->foot_y(0), biped_->foot_x(1), biped_->foot_y(1),
+                biped_->hip_x(),
+                biped_->hip_y(),
+                biped_->hip_vx(),
+                biped_->torso_angle(),
+                biped_->knee_x(0),
+                biped_->knee_y(0),
+                biped_->knee_x(1),
+                biped_->knee_y(1),
+                biped_->foot_x(0),
+                biped_->foot_y(0),
+                biped_->foot_x(1),
+                biped_->foot_y(1),
             };
             static_assert(sizeof row / sizeof row[0] == sizeof kLogColumns / sizeof kLogColumns[0],
                           "log row and columns");
@@ -424,7 +456,8 @@ std::string Walker::summary_json() const
     o << "  \"fell\": " << (fell_ ? "true" : "false") << ",\n";
     o << "  \"fall_time_s\": " << (fell_ ? jnum(fall_time_) : "null") << ",\n";
     o << "  \"fall_reason\": " << (fell_ ? jstr(fall_reason_) : "null") << ",\n";
-    o << "  \"cpg_error\": " << (cpg_error_ ? jstr(cpg_status_str(static_cast<cpg_status>(cpg_error_))) : "null") << ",\n";
+    o << "  \"cpg_error\": "
+      << (cpg_error_ ? jstr(cpg_status_str(static_cast<cpg_status>(cpg_error_))) : "null") << ",\n";
     o << "  \"duration_s\": " << jnum(dur) << ",\n";
     o << "  \"steps\": " << steps_ << ",\n";
     o << "  \"distance_m\": " << jnum(dist) << ",\n";
@@ -432,7 +465,8 @@ std::string Walker::summary_json() const
     o << "  \"speed_mean_mps\": " << jnum(dur > 0.0 ? dist / dur : 0.0) << ",\n";
     o << "  \"omega_final\": " << jnum(omega_final) << ",\n";
     o << "  \"omega_pendulum\": " << jnum(kPendulumOmega) << ",\n";
-    o << "  \"omega_vs_pendulum_pct\": " << jnum(100.0 * (omega_final - kPendulumOmega) / kPendulumOmega) << ",\n";
+    o << "  \"omega_vs_pendulum_pct\": "
+      << jnum(100.0 * (omega_final - kPendulumOmega) / kPendulumOmega) << ",\n";
     o << "  \"steps_to_5pct\": " << conv << ",\n";
     o << "  \"step_time_mean_s\": " << jnum(mean_last(tsteps, 10)) << ",\n";
     o << "  \"step_length_mean_m\": " << jnum(mean_last(lengths, 10)) << ",\n";
@@ -450,7 +484,8 @@ std::string Walker::summary_json() const
         o << (j ? ", " : "") << "\"" << jn[j] << "\": " << jnum(peak_[static_cast<size_t>(j)]);
     o << "},\n  \"saturation_time_s\": {";
     for (int j = 0; j < 4; ++j)
-        o << (j ? ", " : "") << "\"" << jn[j] << "\": " << jnum(static_cast<double>(sat_ticks_[static_cast<size_t>(j)]) * cfg_.dt);
+        o << (j ? ", " : "") << "\"" << jn[j]
+          << "\": " << jnum(static_cast<double>(sat_ticks_[static_cast<size_t>(j)]) * cfg_.dt);
     o << "},\n";
     o << "  \"energy_J\": " << jnum(energy_) << ",\n";
     o << "  \"cost_of_transport\": " << jnum(cot) << ",\n";
@@ -458,41 +493,46 @@ std::string Walker::summary_json() const
     o << "  \"realtime_factor\": " << jnum(wall_s_ > 0.0 ? dur / wall_s_ : NAN) << ",\n";
     o << "  \"cpu_time_s\": " << jnum(cpu_s_) << ",\n";
     o << "  \"realtime_factor_cpu\": " << jnum(cpu_s_ > 0.0 ? dur / cpu_s_ : NAN) << ",\n";
-    o << "  \"model\": {\"source\": " << jstr(model_.source) << ", \"learner\": " << jstr(model_.learner)
-      << ", \"period_s\": " << jnum(model_.period_s) << ", \"omega_demo\": " << jnum(model_.omega_demo)
-      << ", \"n_basis\": " << model_.n_basis << ", \"h\": " << jnum(model_.h)
-      << ", \"alpha_z\": " << jnum(model_.alpha_z) << ", \"beta_z\": " << jnum(model_.beta_z)
-      << ", \"y_m_demo\": [" << jnum(model_.y_m[0]) << ", " << jnum(model_.y_m[1]) << "]"
-      << ", \"fit_rms_rad\": [" << jnum(model_.fit_rms[0]) << ", " << jnum(model_.fit_rms[1]) << "]},\n";
+    o << "  \"model\": {\"source\": " << jstr(model_.source)
+      << ", \"learner\": " << jstr(model_.learner) << ", \"period_s\": " << jnum(model_.period_s)
+      << ", \"omega_demo\": " << jnum(model_.omega_demo) << ", \"n_basis\": " << model_.n_basis
+      << ", \"h\": " << jnum(model_.h) << ", \"alpha_z\": " << jnum(model_.alpha_z)
+      << ", \"beta_z\": " << jnum(model_.beta_z) << ", \"y_m_demo\": [" << jnum(model_.y_m[0])
+      << ", " << jnum(model_.y_m[1]) << "]"
+      << ", \"fit_rms_rad\": [" << jnum(model_.fit_rms[0]) << ", " << jnum(model_.fit_rms[1])
+      << "]},\n";
     o << "  \"params\": {";
     o << "\"dt_s\": " << jnum(cfg_.dt) << ", \"velocity_iterations\": " << cfg_.velocity_iterations
-      << ", \"position_iterations\": " << cfg_.position_iterations << ", \"scale\": " << jnum(cfg_.scale)
-      << ", \"omega0\": " << jnum(cfg_.omega0) << ", \"K\": " << jnum(cfg_.K)
-      << ", \"adapt\": " << (cfg_.adapt ? "true" : "false") << ", \"r0\": " << jnum(cfg_.r0)
-      << ", \"y_m_hip\": " << jnum(cfg_.y_m_hip)
-      << ", \"y_m_hip_symmetric\": " << (cfg_.y_m_hip_symmetric ? "true" : "false") << ", \"y_m_knee\": " << jnum(cfg_.y_m_knee)
-      << ", \"kp_hip\": " << jnum(cfg_.kp_hip) << ", \"kp_knee\": " << jnum(cfg_.kp_knee)
-      << ", \"kd\": " << jnum(cfg_.kd) << ", \"tau_max_Nm\": " << jnum(cfg_.tau_max)
+      << ", \"position_iterations\": " << cfg_.position_iterations
+      << ", \"scale\": " << jnum(cfg_.scale) << ", \"omega0\": " << jnum(cfg_.omega0)
+      << ", \"K\": " << jnum(cfg_.K) << ", \"adapt\": " << (cfg_.adapt ? "true" : "false")
+      << ", \"r0\": " << jnum(cfg_.r0) << ", \"y_m_hip\": " << jnum(cfg_.y_m_hip)
+      << ", \"y_m_hip_symmetric\": " << (cfg_.y_m_hip_symmetric ? "true" : "false")
+      << ", \"y_m_knee\": " << jnum(cfg_.y_m_knee) << ", \"kp_hip\": " << jnum(cfg_.kp_hip)
+      << ", \"kp_knee\": " << jnum(cfg_.kp_knee) << ", \"kd\": " << jnum(cfg_.kd)
+      << ", \"tau_max_Nm\": " << jnum(cfg_.tau_max)
       << ", \"torso\": " << (cfg_.torso_locked ? "\"locked\"" : "\"free\"")
       << ", \"actuation\": " << (cfg_.actuation == CPG_SIM_ACT_MOTOR ? "\"motor\"" : "\"torque\"")
       << ", \"refractory_s\": " << jnum(cfg_.refractory_s)
       << ", \"startup_duration_s\": " << jnum(cfg_.startup_duration)
       << ", \"startup_knee_lift_rad\": " << jnum(cfg_.startup_knee_lift)
       << ", \"startup_timeout_s\": " << jnum(cfg_.startup_timeout)
-      << ", \"init_hip_rad\": " << jnum(cfg_.init_hip) << ", \"init_knee_rad\": " << jnum(cfg_.init_knee)
-      << ", \"seed\": " << cfg_.seed << ", \"init_noise_rad\": " << jnum(cfg_.init_noise)
-      << ", \"foot_radius_m\": " << jnum(cfg_.foot_radius) << ", \"friction\": " << jnum(cfg_.friction)
-      << ", \"restitution\": " << jnum(bp_.restitution)
-      << ", \"fall_hip_height_m\": " << jnum(cfg_.fall_hip_height)
-      << ", \"masses_kg\": [" << jnum(bp_.m_shank) << ", " << jnum(bp_.m_thigh) << ", " << jnum(bp_.m_torso)
-      << ", " << jnum(bp_.m_thigh) << ", " << jnum(bp_.m_shank) << "]"
-      << ", \"lengths_m\": [" << jnum(bp_.l_shank) << ", " << jnum(bp_.l_thigh) << ", " << jnum(bp_.l_torso)
-      << ", " << jnum(bp_.l_thigh) << ", " << jnum(bp_.l_shank) << "]"
-      << ", \"inertias_kgm2\": [" << jnum(bp_.I_shank) << ", " << jnum(bp_.I_thigh) << ", " << jnum(bp_.I_torso)
-      << ", " << jnum(bp_.I_thigh) << ", " << jnum(bp_.I_shank) << "]"
-      << ", \"com_from_joint_m\": {\"thigh\": " << jnum(bp_.c_thigh) << ", \"shank\": " << jnum(bp_.c_shank) << "}"
-      << ", \"total_mass_kg\": " << jnum(m_total)
-      << ", \"demo\": " << jstr(demo_) << ", \"model_file\": " << jstr(model_file_) << "}\n";
+      << ", \"init_hip_rad\": " << jnum(cfg_.init_hip)
+      << ", \"init_knee_rad\": " << jnum(cfg_.init_knee) << ", \"seed\": " << cfg_.seed
+      << ", \"init_noise_rad\": " << jnum(cfg_.init_noise)
+      << ", \"foot_radius_m\": " << jnum(cfg_.foot_radius)
+      << ", \"friction\": " << jnum(cfg_.friction) << ", \"restitution\": " << jnum(bp_.restitution)
+      << ", \"fall_hip_height_m\": " << jnum(cfg_.fall_hip_height) << ", \"masses_kg\": ["
+      << jnum(bp_.m_shank) << ", " << jnum(bp_.m_thigh) << ", " << jnum(bp_.m_torso) << ", "
+      << jnum(bp_.m_thigh) << ", " << jnum(bp_.m_shank) << "]"
+      << ", \"lengths_m\": [" << jnum(bp_.l_shank) << ", " << jnum(bp_.l_thigh) << ", "
+      << jnum(bp_.l_torso) << ", " << jnum(bp_.l_thigh) << ", " << jnum(bp_.l_shank) << "]"
+      << ", \"inertias_kgm2\": [" << jnum(bp_.I_shank) << ", " << jnum(bp_.I_thigh) << ", "
+      << jnum(bp_.I_torso) << ", " << jnum(bp_.I_thigh) << ", " << jnum(bp_.I_shank) << "]"
+      << ", \"com_from_joint_m\": {\"thigh\": " << jnum(bp_.c_thigh)
+      << ", \"shank\": " << jnum(bp_.c_shank) << "}"
+      << ", \"total_mass_kg\": " << jnum(m_total) << ", \"demo\": " << jstr(demo_)
+      << ", \"model_file\": " << jstr(model_file_) << "}\n";
     o << "}\n";
     return o.str();
 }

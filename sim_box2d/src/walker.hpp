@@ -26,26 +26,28 @@ struct StepEvent
     double omega_hat;  ///< after the update [rad/s]
     double phi_before; ///< striking leg's phase before the reset [rad]
     double length;     ///< striking foot x minus the other foot x [m]
-    double slip;       ///< sliding of the previous stance foot over the step, summed over in-contact ticks [m]
-    double shift;      ///< largest displacement of its contact point from the touchdown point,
-                       ///< including re-landings after a bounce [m]
-    double knee_late_swing; ///< mean |knee torque| of the striking leg over the last 30 % of the step [N m]
+    double slip;  ///< sliding of the previous stance foot over the step, summed over in-contact
+                  ///< ticks [m]
+    double shift; ///< largest displacement of its contact point from the touchdown point,
+                  ///< including re-landings after a bounce [m]
+    double knee_late_swing; ///< mean |knee torque| of the striking leg over the last 30 % of the
+                            ///< step [N m]
 };
 
 class Walker
 {
   public:
-    explicit Walker(const cpg_sim_config &cfg);  ///< throws std::runtime_error / invalid_argument
+    explicit Walker(const cpg_sim_config &cfg); ///< throws std::runtime_error / invalid_argument
     /// Advance n ticks; returns CPG_SIM_OK, CPG_SIM_FELL or CPG_SIM_ERR_CPG.
     int step(long n);
     void state(cpg_sim_state *s) const;
     const std::vector<double> &log() const { return log_; }
     const std::vector<StepEvent> &events() const { return events_; }
     std::string summary_json() const;
-    void write_log(const std::string &path) const;  ///< throws on I/O failure
+    void write_log(const std::string &path) const; ///< throws on I/O failure
     const Model &model() const { return model_; }
     double wall_time_s() const { return wall_s_; }
-    double dt() const { return cfg_.dt; }  ///< [s]
+    double dt() const { return cfg_.dt; } ///< [s]
     /// The controller's desired joint angles over one cycle of its limit cycle
     /// (n samples, left leg phase 2 pi i / n, right leg pi ahead), no contacts (4 n values).
     std::vector<double> pattern(size_t n) const;
@@ -61,7 +63,7 @@ class Walker
     std::vector<cpg_scalar> storage_;
     std::array<std::vector<cpg_scalar>, 2> weights_;
     cpg_controller ctl_{};
-    cpg_controller_def def_{};  ///< as given to init (weights point into weights_)
+    cpg_controller_def def_{}; ///< as given to init (weights point into weights_)
     long tick_ = 0;
     bool fell_ = false;
     double fall_time_ = -1.0;

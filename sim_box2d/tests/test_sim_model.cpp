@@ -16,28 +16,31 @@ namespace
 int g_fail = 0;
 std::string g_root;
 
-#define ENSURE(c)                                                                 \
-    do                                                                            \
-    {                                                                             \
-        if (!(c))                                                                 \
-        {                                                                         \
-            std::printf("%s:%d: ENSURE(%s) failed\n", __FILE__, __LINE__, #c);    \
-            return 1;                                                             \
-        }                                                                         \
+#define ENSURE(c)                                                                                  \
+    do                                                                                             \
+    {                                                                                              \
+        if (!(c))                                                                                  \
+        {                                                                                          \
+            std::printf("%s:%d: ENSURE(%s) failed\n", __FILE__, __LINE__, #c);                     \
+            return 1;                                                                              \
+        }                                                                                          \
     } while (0)
-#define ENSURE_NEAR(a, b, tol)                                                                 \
-    do                                                                                         \
-    {                                                                                          \
-        const double a_ = (a), b_ = (b);                                                       \
-        if (!(std::fabs(a_ - b_) <= (tol)))                                                    \
-        {                                                                                      \
-            std::printf("%s:%d: %s = %.9g, %s = %.9g, tol %g\n", __FILE__, __LINE__, #a, a_,   \
-                        #b, b_, static_cast<double>(tol));                                     \
-            return 1;                                                                          \
-        }                                                                                      \
+#define ENSURE_NEAR(a, b, tol)                                                                     \
+    do                                                                                             \
+    {                                                                                              \
+        const double a_ = (a), b_ = (b);                                                           \
+        if (!(std::fabs(a_ - b_) <= (tol)))                                                        \
+        {                                                                                          \
+            std::printf("%s:%d: %s = %.9g, %s = %.9g, tol %g\n", __FILE__, __LINE__, #a, a_, #b,   \
+                        b_, static_cast<double>(tol));                                             \
+            return 1;                                                                              \
+        }                                                                                          \
     } while (0)
 
-std::string demo_path() { return g_root + "/data/gait/opensim_subject01_walk_right_cycle.csv"; }
+std::string demo_path()
+{
+    return g_root + "/data/gait/opensim_subject01_walk_right_cycle.csv";
+}
 
 // Table I, read back from Box2D after SetMassData (free torso, so its inertia is kept).
 int test_masses_table1()
@@ -76,14 +79,14 @@ int test_knee_limit()
     double qmin = 1.0;
     for (int k = 0; k < 500; ++k)
     {
-        b.set_torques({0.0, -3.0, 0.0, -3.0});  // full extension torque on both knees
+        b.set_torques({0.0, -3.0, 0.0, -3.0}); // full extension torque on both knees
         b.step();
         const auto q = b.joint_angles();
         qmin = std::min(qmin, std::min(q[1], q[3]));
     }
     // Box2D allows b2_angularSlop (2 degrees) of limit violation
     ENSURE(qmin > -0.035);
-    ENSURE(qmin < 0.05);  // and the torque really drove the knees to the limit
+    ENSURE(qmin < 0.05); // and the torque really drove the knees to the limit
     return 0;
 }
 
@@ -95,7 +98,7 @@ int test_chatter_one_heel_strike()
     p.lift = 0.03;
     cpgsim::Biped b(p, 0.0, 0.2);
     cpg_gait_def gd = cpg_gait_default_def();
-    gd.alternate = false;  // any touchdown counts: the strictest case for chatter
+    gd.alternate = false; // any touchdown counts: the strictest case for chatter
     cpg_gait g;
     ENSURE(cpg_gait_init(&g, &gd) == CPG_OK);
     int rises = 0, strikes = 0;
@@ -106,8 +109,11 @@ int test_chatter_one_heel_strike()
         const auto q = b.joint_angles();
         const auto qd = b.joint_speeds();
         std::array<double, 4> tau{};
-        for (int j = 0; j < 4; ++j)  // stiff hold of the initial posture
-            tau[static_cast<size_t>(j)] = std::max(-3.0, std::min(3.0, 30.0 * (q0[static_cast<size_t>(j)] - q[static_cast<size_t>(j)]) - 0.5 * qd[static_cast<size_t>(j)]));
+        for (int j = 0; j < 4; ++j) // stiff hold of the initial posture
+            tau[static_cast<size_t>(j)] = std::max(
+                -3.0,
+                std::min(3.0, 30.0 * (q0[static_cast<size_t>(j)] - q[static_cast<size_t>(j)]) -
+                                  0.5 * qd[static_cast<size_t>(j)]));
         b.set_torques(tau);
         b.step();
         const auto c = b.foot_contacts();
@@ -122,7 +128,7 @@ int test_chatter_one_heel_strike()
         strikes += ev.heel_strike != CPG_LEG_NONE ? 1 : 0;
     }
     std::printf("  drop: %d raw contact rises, %d heel strike(s)\n", rises, strikes);
-    ENSURE(rises >= 2);  // both feet landed
+    ENSURE(rises >= 2); // both feet landed
     ENSURE(strikes == 1);
     return 0;
 }
@@ -153,7 +159,8 @@ int test_motor_vs_torque()
     for (size_t i = 0; i < 300 * cpgsim::kLogCols; i += cpgsim::kLogCols)
         for (size_t j = 1; j <= 4; ++j)
             emax = std::max(emax, std::fabs(la[i + j] - lb[i + j]));
-    auto tail_mean = [](const std::vector<cpgsim::StepEvent> &ev, bool omega) {
+    auto tail_mean = [](const std::vector<cpgsim::StepEvent> &ev, bool omega)
+    {
         double s = 0.0;
         for (size_t i = ev.size() - 10; i < ev.size(); ++i)
             s += omega ? ev[i].omega_hat : ev[i].t_step;
@@ -161,8 +168,9 @@ int test_motor_vs_torque()
     };
     ENSURE(a.events().size() > 20 && b.events().size() > 20);
     const double ta = tail_mean(a.events(), false), tb = tail_mean(b.events(), false);
-    std::printf("  motor vs torque: first 0.3 s max angle difference %.2e rad; step time %.4f vs %.4f s\n",
-                emax, ta, tb);
+    std::printf(
+        "  motor vs torque: first 0.3 s max angle difference %.2e rad; step time %.4f vs %.4f s\n",
+        emax, ta, tb);
     ENSURE(emax < 1e-3);
     ENSURE_NEAR(ta, tb, 0.02 * ta);
     return 0;
@@ -230,7 +238,8 @@ int test_model_file()
     ENSURE(threw);
     {
         std::ofstream f(path);
-        f << "libcpg-model 1\nperiod_s 1\nalpha_z 25\nbeta_z 6.25\nkernel von_mises\nn_basis 2\nh 5\n"
+        f << "libcpg-model 1\nperiod_s 1\nalpha_z 25\nbeta_z 6.25\nkernel von_mises\nn_basis 2\nh "
+             "5\n"
              "joint hip y_m 0 w 1 2 3\njoint knee y_m 0 w 1 2 3 4\nend\n";
     }
     threw = false;
