@@ -504,7 +504,8 @@ static int test_controller_run_batch(void)
 /* On-line learning (kinesthetic teaching): from zero weights, with the joints
  * measured moving along the pattern (phase-locked to the controller), the
  * DMPs learn to produce it: after 20 periods q_des follows the measured
- * motion to within 0.02 rad (PAPER.md 2 #6: "nearly coincide"). */
+ * motion to within 0.01 rad at every tick (PAPER.md 2 #6 takes rms < 0.01 rad
+ * as the pass mark for "nearly coincide"; this checks the maximum). */
 static int test_controller_online_learning(void)
 {
     cpg_controller_def d = walk_def(true);
@@ -543,7 +544,7 @@ static int test_controller_online_learning(void)
     }
     printf("     max |q_des - q|: first period %.3g, last period %.3g rad\n", first_dev, max_dev);
     CPG_ENSURE(first_dev > 0.1);
-    CPG_ENSURE(max_dev < 0.02);
+    CPG_ENSURE(max_dev < 0.01);
     CPG_ENSURE(ctl.lwr[0].n_updates > 0 && ctl.lwr[1].n_updates > 0);
     return 0;
 }
