@@ -1,6 +1,7 @@
 # libcpg C tests: one executable per module, each built against the float
 # library and (CPG_TEST_Q16=ON) against a Q16.16 copy, registered as
-# <module>.float and <module>.q16; plus the no_alloc check of the real libcpg.a.
+# <module>.float and <module>.q16 (and <module>.q16m0, below); plus the
+# no_alloc check of the real libcpg.a.
 option(CPG_TEST_Q16 "Also build and run every C test against a Q16.16 copy of libcpg" ON)
 
 set(CPG_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -46,6 +47,14 @@ if(CPG_TEST_Q16 AND _cpg_hosted_tests)
   cpg_test_library(cpg_test_q16 CPG_FIXED_POINT)
   list(APPEND _cpg_test_variants q16)
 endif()
+# q16m0: Q16.16 with the 32-bit split multiply/divide that scalar.h selects on
+# cores without a 64-bit multiply (Cortex-M0/M0+), run on the host, so that
+# arithmetic path is covered by the whole suite too.
+option(CPG_TEST_Q16_M0 "Also run the C tests against Q16.16 with the Cortex-M0 arithmetic" ON)
+if(CPG_TEST_Q16 AND CPG_TEST_Q16_M0 AND NOT CMAKE_CROSSCOMPILING)
+  cpg_test_library(cpg_test_q16m0 CPG_FIXED_POINT CPG_SCALAR_SPLIT_MULDIV=1)
+  list(APPEND _cpg_test_variants q16m0)
+endif()
 
 if(CMAKE_CROSSCOMPILING)
   set(CPG_TEST_LIBM m) # newlib's libm, found by the cross linker itself
@@ -84,6 +93,12 @@ function(cpg_add_test_variant name)
       add_test(NAME ${name}.${_v} COMMAND ${_exe} ${CPG_TEST_DATA_DIR})
     endif()
   endforeach()
+  # the M0 arithmetic must give bit-identical results (scalar.h's promise)
+  if("q16m0" IN_LIST _cpg_test_variants)
+    add_test(NAME ${name}.q16m0_same_as_q16 COMMAND ${CMAKE_COMMAND}
+      -DA=$<TARGET_FILE:test_${name}_q16> -DB=$<TARGET_FILE:test_${name}_q16m0>
+      -DARG=${CPG_TEST_DATA_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+  endif()
 endfunction()
 
 # The C tests need stdio (messages, golden files): hosted, or on the target
