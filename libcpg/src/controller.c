@@ -307,11 +307,29 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
             out->t_step = ev.t_step;
             out->phi_before = ev.phi_before;
         }
+        /* the hip and knee of a leg run at the same phase and their regressors
+         * have the same kernels: evaluate the kernels once per leg (the results
+         * are those of cpg_dmp_step and cpg_lwr_update, bit for bit) */
+        cpg_lwr_basis basis;
+        bool have_basis = false;
         for (int j = 0; j < CPG_JOINT_COUNT && s == CPG_OK; ++j)
         {
             const int t = type_of(j);
             const cpg_scalar sign = ctl->def.sign[t];
-            s = cpg_dmp_step(&ctl->dmp[j], &ctl->gait.osc[j], dt);
+            const cpg_osc *osc = &ctl->gait.osc[j];
+            if (!have_basis || basis.phi_in != osc->phi)
+                have_basis = cpg_lwr_basis_eval(&ctl->lwr[t], osc->phi, &basis) == CPG_OK;
+            if (have_basis)
+            {
+                cpg_scalar f;
+                s = cpg_lwr_predict_basis(&ctl->lwr[t], &basis, osc->r, &f);
+                if (s == CPG_OK)
+                    s = cpg_dmp_step_f(&ctl->dmp[j], osc, f, dt);
+            }
+            else
+            {
+                s = cpg_dmp_step(&ctl->dmp[j], osc, dt);
+            }
             out->q_des[j] = cpg_mul(sign, ctl->dmp[j].y);
             out->qd_des[j] = cpg_mul(sign, ctl->dmp[j].ydot);
             if (s == CPG_OK && ctl->def.learn)
@@ -325,9 +343,10 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
                                   cpg_mul(sign, sensors->qd[j]), ctl->gait.omega_hat, dt,
                                   &f_target);
                 ctl->teach_z[j] = teacher.z;
-                if (s == CPG_OK)
-                    s = cpg_lwr_update(&ctl->lwr[t], ctl->gait.osc[j].phi, ctl->gait.osc[j].r,
-                                       f_target);
+                if (s == CPG_OK && have_basis)
+                    s = cpg_lwr_update_basis(&ctl->lwr[t], &basis, osc->r, f_target);
+                else if (s == CPG_OK)
+                    s = cpg_lwr_update(&ctl->lwr[t], osc->phi, osc->r, f_target);
             }
         }
     }

@@ -58,6 +58,16 @@ cpg_status cpg_dmp_step(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar dt)
     cpg_status s = cpg_lwr_predict(dmp->lwr, osc->phi, osc->r, &f);
     if (s != CPG_OK)
         return s;
+    return cpg_dmp_step_f(dmp, osc, f, dt);
+}
+
+cpg_status cpg_dmp_step_f(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar f, cpg_scalar dt)
+{
+    CPG_CHECK(dmp != NULL && osc != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(dt) || !cpg_isfinite(f))
+        return CPG_ERR_NUMERIC;
+    if (dt <= CPG_S(0.0))
+        return CPG_ERR_ARG;
     const cpg_scalar w_dt = cpg_mul(osc->omega, dt);
     const cpg_scalar ydot = cpg_mul(osc->omega, cpg_add(dmp->z, f));
     const cpg_scalar y = cpg_add(dmp->y, cpg_mul(w_dt, cpg_add(dmp->z, f)));

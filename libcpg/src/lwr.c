@@ -252,6 +252,55 @@ static void lwr_bound_p(cpg_scalar *p, cpg_scalar p0)
 #endif
 }
 
+/* One RLS update of kernel k with activation psi and regressor (x0, x1). */
+static void lwr_rls_kernel(cpg_lwr *lwr, int k, cpg_scalar psi, cpg_scalar x0, cpg_scalar x1,
+                           cpg_scalar target)
+{
+    const cpg_scalar lambda = lwr->def.lambda;
+    if (psi < lwr->def.psi_min)
+    {
+        ++lwr->n_skipped;
+        return;
+    }
+    cpg_scalar *p = lwr->P + 3 * k;
+    cpg_scalar *w = lwr->w + 2 * k;
+    cpg_scalar px0 = cpg_add(cpg_mul(p[0], x0), cpg_mul(p[1], x1));
+    cpg_scalar px1 = cpg_add(cpg_mul(p[1], x0), cpg_mul(p[2], x1));
+    cpg_scalar xpx = cpg_add(lwr_mul_p(px0, x0), lwr_mul_p(px1, x1));
+    cpg_scalar den = cpg_add(lambda, cpg_mul(psi, xpx)); /* >= lambda > 0 */
+    cpg_scalar e = cpg_sub(target, cpg_add(cpg_mul(w[0], x0), cpg_mul(w[1], x1)));
+    cpg_scalar g = cpg_div(psi, den); /* gain: psi P_new x = g P x */
+    cpg_scalar n0 = cpg_add(w[0], lwr_mul_p(cpg_mul(g, px0), e));
+    cpg_scalar n1 = cpg_add(w[1], lwr_mul_p(cpg_mul(g, px1), e));
+    cpg_scalar q[3];
+    q[0] = cpg_sub(p[0], lwr_gab(g, px0, px0));
+    q[1] = cpg_sub(p[1], lwr_gab(g, px0, px1));
+    q[2] = cpg_sub(p[2], lwr_gab(g, px1, px1));
+    if (lambda != CPG_S(1.0)) /* x / 1 is exact in both builds: skip three divisions */
+    {
+        q[0] = cpg_div(q[0], lambda);
+        q[1] = cpg_div(q[1], lambda);
+        q[2] = cpg_div(q[2], lambda);
+    }
+    if (!cpg_isfinite(n0) || !cpg_isfinite(n1) || !cpg_isfinite(q[0]) ||
+        !cpg_isfinite(q[1]) || !cpg_isfinite(q[2]) || cpg_is_saturated(n0) ||
+        cpg_is_saturated(n1) || cpg_is_saturated(q[0]) || cpg_is_saturated(q[2]))
+    {
+        if (cpg_is_saturated(n0) || cpg_is_saturated(n1) || cpg_is_saturated(q[0]) ||
+            cpg_is_saturated(q[2]))
+            ++lwr->n_saturated;
+        ++lwr->n_skipped;
+        return;
+    }
+    lwr_bound_p(q, lwr_p_of(lwr->def.p0));
+    w[0] = n0;
+    w[1] = n1;
+    p[0] = q[0];
+    p[1] = q[1];
+    p[2] = q[2];
+    ++lwr->n_updates;
+}
+
 cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar target)
 {
     CPG_CHECK(lwr != NULL, CPG_ERR_ARG);
@@ -262,55 +311,85 @@ cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar
     const cpg_scalar phi_w = cpg_wrap_2pi(phi);
     const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
     const cpg_scalar x0 = cpg_mul(r, cphi), x1 = cpg_mul(r, sphi);
-    const cpg_scalar lambda = lwr->def.lambda;
     const int n_win = 2 * lwr->n_half + 1;
     int k = lwr_window_start(lwr, phi_w);
     for (int i = 0; i < n_win; ++i, k = (k + 1 == lwr->n_basis) ? 0 : k + 1)
+        lwr_rls_kernel(lwr, k, lwr_psi(lwr, k, phi_w, cphi, sphi), x0, x1, target);
+    return CPG_OK;
+}
+
+cpg_status cpg_lwr_basis_eval(const cpg_lwr *lwr, cpg_scalar phi, cpg_lwr_basis *basis)
+{
+    CPG_CHECK(lwr != NULL && basis != NULL, CPG_ERR_ARG);
+    if (!cpg_isfinite(phi))
+        return CPG_ERR_NUMERIC;
+    const int n_win = 2 * lwr->n_half + 1;
+    if (n_win > CPG_LWR_MAX_WINDOW)
+        return CPG_ERR_STORAGE;
+    const cpg_scalar phi_w = cpg_wrap_2pi(phi);
+    const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    int k = lwr_window_start(lwr, phi_w);
+    basis->k0 = k;
+    cpg_scalar den = CPG_S(0.0); /* summed in the order cpg_lwr_predict sums */
+    for (int i = 0; i < n_win; ++i, k = (k + 1 == lwr->n_basis) ? 0 : k + 1)
     {
-        cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
-        if (psi < lwr->def.psi_min)
-        {
-            ++lwr->n_skipped;
-            continue;
-        }
-        cpg_scalar *p = lwr->P + 3 * k;
-        cpg_scalar *w = lwr->w + 2 * k;
-        cpg_scalar px0 = cpg_add(cpg_mul(p[0], x0), cpg_mul(p[1], x1));
-        cpg_scalar px1 = cpg_add(cpg_mul(p[1], x0), cpg_mul(p[2], x1));
-        cpg_scalar xpx = cpg_add(lwr_mul_p(px0, x0), lwr_mul_p(px1, x1));
-        cpg_scalar den = cpg_add(lambda, cpg_mul(psi, xpx)); /* >= lambda > 0 */
-        cpg_scalar e = cpg_sub(target, cpg_add(cpg_mul(w[0], x0), cpg_mul(w[1], x1)));
-        cpg_scalar g = cpg_div(psi, den); /* gain: psi P_new x = g P x */
-        cpg_scalar n0 = cpg_add(w[0], lwr_mul_p(cpg_mul(g, px0), e));
-        cpg_scalar n1 = cpg_add(w[1], lwr_mul_p(cpg_mul(g, px1), e));
-        cpg_scalar q[3];
-        q[0] = cpg_sub(p[0], lwr_gab(g, px0, px0));
-        q[1] = cpg_sub(p[1], lwr_gab(g, px0, px1));
-        q[2] = cpg_sub(p[2], lwr_gab(g, px1, px1));
-        if (lambda != CPG_S(1.0)) /* x / 1 is exact in both builds: skip three divisions */
-        {
-            q[0] = cpg_div(q[0], lambda);
-            q[1] = cpg_div(q[1], lambda);
-            q[2] = cpg_div(q[2], lambda);
-        }
-        if (!cpg_isfinite(n0) || !cpg_isfinite(n1) || !cpg_isfinite(q[0]) ||
-            !cpg_isfinite(q[1]) || !cpg_isfinite(q[2]) || cpg_is_saturated(n0) ||
-            cpg_is_saturated(n1) || cpg_is_saturated(q[0]) || cpg_is_saturated(q[2]))
-        {
-            if (cpg_is_saturated(n0) || cpg_is_saturated(n1) || cpg_is_saturated(q[0]) ||
-                cpg_is_saturated(q[2]))
-                ++lwr->n_saturated;
-            ++lwr->n_skipped;
-            continue;
-        }
-        lwr_bound_p(q, lwr_p_of(lwr->def.p0));
-        w[0] = n0;
-        w[1] = n1;
-        p[0] = q[0];
-        p[1] = q[1];
-        p[2] = q[2];
-        ++lwr->n_updates;
+        basis->psi[i] = lwr_psi(lwr, k, phi_w, cphi, sphi);
+        den = cpg_add(den, basis->psi[i]);
     }
+    basis->phi_in = phi;
+    basis->cphi = cphi;
+    basis->sphi = sphi;
+    basis->den = den;
+    basis->n_win = n_win;
+    basis->n_basis = lwr->n_basis;
+    basis->h = lwr->def.h;
+    basis->kernel = (int)lwr->def.kernel;
+    return CPG_OK;
+}
+
+/* The basis was computed for kernels identical to lwr's. */
+static bool lwr_basis_matches(const cpg_lwr *lwr, const cpg_lwr_basis *b)
+{
+    return b->n_basis == lwr->n_basis && b->n_win == 2 * lwr->n_half + 1 &&
+           b->h == lwr->def.h && b->kernel == (int)lwr->def.kernel && b->k0 >= 0 &&
+           b->k0 < lwr->n_basis;
+}
+
+cpg_status cpg_lwr_predict_basis(const cpg_lwr *lwr, const cpg_lwr_basis *basis, cpg_scalar r,
+                                 cpg_scalar *f)
+{
+    CPG_CHECK(lwr != NULL && basis != NULL && f != NULL, CPG_ERR_ARG);
+    if (!lwr_basis_matches(lwr, basis))
+        return CPG_ERR_ARG;
+    if (!cpg_isfinite(r))
+        return CPG_ERR_NUMERIC;
+    const cpg_scalar cphi = basis->cphi, sphi = basis->sphi;
+    int k = basis->k0;
+    cpg_scalar num = CPG_S(0.0);
+    for (int i = 0; i < basis->n_win; ++i, k = (k + 1 == lwr->n_basis) ? 0 : k + 1)
+    {
+        cpg_scalar local = cpg_add(cpg_mul(lwr->w[2 * k], cphi), cpg_mul(lwr->w[2 * k + 1], sphi));
+        num = cpg_mac(basis->psi[i], local, num);
+    }
+    const cpg_scalar den = basis->den;
+    *f = (den > CPG_S(1e-4)) ? cpg_mul(r, cpg_div(num, den)) : CPG_S(0.0);
+    return CPG_OK;
+}
+
+cpg_status cpg_lwr_update_basis(cpg_lwr *lwr, const cpg_lwr_basis *basis, cpg_scalar r,
+                                cpg_scalar target)
+{
+    CPG_CHECK(lwr != NULL && basis != NULL, CPG_ERR_ARG);
+    if (!lwr_basis_matches(lwr, basis))
+        return CPG_ERR_ARG;
+    if (lwr->P == NULL)
+        return CPG_ERR_STATE;
+    if (!cpg_isfinite(r) || !cpg_isfinite(target))
+        return CPG_ERR_NUMERIC;
+    const cpg_scalar x0 = cpg_mul(r, basis->cphi), x1 = cpg_mul(r, basis->sphi);
+    int k = basis->k0;
+    for (int i = 0; i < basis->n_win; ++i, k = (k + 1 == lwr->n_basis) ? 0 : k + 1)
+        lwr_rls_kernel(lwr, k, basis->psi[i], x0, x1, target);
     return CPG_OK;
 }
 

@@ -71,6 +71,11 @@ CPG_API void cpg_dmp_reset(cpg_dmp *dmp);
 /// @param[in] osc oscillator (not stepped here) @param[in] dt step, > 0 [s]
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC (non-finite dt or a state that became non-finite).
 CPG_API cpg_status cpg_dmp_step(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar dt);
+/// cpg_dmp_step with the forcing term already evaluated (for example by
+/// cpg_lwr_predict_basis, shared between joints).
+/// @param[in] osc oscillator @param[in] f forcing term at osc's phase [rad] @param[in] dt > 0 [s]
+/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_dmp_step_f(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar f, cpg_scalar dt);
 /// Teaching step: computes the learning target from one demo sample, then advances
 /// z along the demo (y is set to y_demo). Does not touch the regressor.
 /// @param[in] y_demo demo position [rad] @param[in] ydot_demo demo velocity [rad/s]

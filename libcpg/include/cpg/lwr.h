@@ -78,6 +78,41 @@ typedef struct cpg_lwr
     cpg_lwr_def def;      ///< Copy of the def.
 } cpg_lwr;
 
+/// Largest kernel window a cpg_lwr_basis holds (2 n_half + 1) [-].
+#define CPG_LWR_MAX_WINDOW 41
+
+/// The kernel activations of one phase, for reuse by every regressor with
+/// the same kernels (the hip and knee regressors of one leg see the same
+/// phase): cos/sin of the phase, the window and its psi_k. Filled by
+/// cpg_lwr_basis_eval; the *_basis calls give results identical to
+/// cpg_lwr_predict / cpg_lwr_update at that phase.
+typedef struct cpg_lwr_basis
+{
+    cpg_scalar phi_in;  ///< Phase given to cpg_lwr_basis_eval [rad].
+    cpg_scalar cphi;    ///< cos of the wrapped phase [-].
+    cpg_scalar sphi;    ///< sin of the wrapped phase [-].
+    cpg_scalar den;     ///< Sum of the window's activations [-].
+    int k0;             ///< First kernel of the window [-].
+    int n_win;          ///< Kernels in the window [-].
+    int n_basis;        ///< Kernel count it was computed for [-].
+    cpg_scalar h;       ///< Kernel width it was computed for [-].
+    int kernel;         ///< Kernel shape it was computed for (cpg_kernel).
+    cpg_scalar psi[CPG_LWR_MAX_WINDOW]; ///< Activations of the window (n_win) [-].
+} cpg_lwr_basis;
+
+/// Evaluate the kernels of lwr at phi into basis.
+/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC (phi not finite),
+///         CPG_ERR_STORAGE (window wider than CPG_LWR_MAX_WINDOW: use cpg_lwr_predict).
+CPG_API cpg_status cpg_lwr_basis_eval(const cpg_lwr *lwr, cpg_scalar phi, cpg_lwr_basis *basis);
+/// cpg_lwr_predict at the basis' phase.
+/// @return CPG_OK, CPG_ERR_ARG (NULL, basis of other kernels), CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_lwr_predict_basis(const cpg_lwr *lwr, const cpg_lwr_basis *basis,
+                                         cpg_scalar r, cpg_scalar *f);
+/// cpg_lwr_update at the basis' phase.
+/// @return CPG_OK, CPG_ERR_ARG (NULL, basis of other kernels), CPG_ERR_STATE, CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_lwr_update_basis(cpg_lwr *lwr, const cpg_lwr_basis *basis, cpg_scalar r,
+                                        cpg_scalar target);
+
 /// Storage length in cpg_scalar elements (0 if n_basis is out of range).
 CPG_API size_t cpg_lwr_storage_len(int n_basis, bool learn);
 /// Defaults: N = 25, von Mises, h = 62.5, psi_min = 1e-3, learn, lambda = 1, p0 = 1e4
