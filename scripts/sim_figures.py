@@ -144,7 +144,7 @@ def gif(w, out, seconds=8.0, fps=25):
     log = w.log
     n = min(len(log["t"]), int(seconds / 0.001))
     frames = list(range(0, n, int(1000 / fps)))
-    fig, ax = plt.subplots(figsize=(5, 2.6))
+    fig, ax = plt.subplots(figsize=(6, 3.1))
 
     def draw(k):
         ax.clear()
@@ -163,7 +163,7 @@ def gif(w, out, seconds=8.0, fps=25):
                      fontsize=8)
 
     anim = animation.FuncAnimation(fig, draw, frames=len(frames))
-    anim.save(out / "walker.gif", writer=animation.PillowWriter(fps=fps), dpi=60)
+    anim.save(out / "walker.gif", writer=animation.PillowWriter(fps=fps), dpi=75)
     plt.close(fig)
 
 

@@ -28,6 +28,9 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
     const double S = p.scale;
     world_ = std::make_unique<b2World>(b2Vec2(0.0f, static_cast<float>(-p.gravity * S)));
     world_->SetAllowSleeping(false);
+    // no continuous collision: at 1 ms steps a foot moves < 5 mm, half its radius, so it
+    // cannot tunnel; the time-of-impact pass would cost ~15 % of the step for nothing
+    world_->SetContinuousPhysics(false);
 
     b2BodyDef gd;
     ground_ = world_->CreateBody(&gd);
