@@ -99,7 +99,7 @@ static int test_controller_defaults(void)
  *   knee  0.35 + 0.7 (demo(phi) - mean),  hip  -(0.0 + 0.7 (demo(phi) - mean)).
  * Tolerance 6 mrad: 0.7 times the reproduction error (< 3 mrad max, see
  * test_dmp) plus the Euler difference between the teaching phase step
- * (5.4 mrad) and this one (8.1 mrad), bounded by 2 mrad in test_dmp's time
+ * (5.2 mrad) and this one (7.9 mrad), bounded by 2 mrad in test_dmp's time
  * scaling check, plus up to half a phase step of the phase at which the DMP
  * output is sampled (0.7 * |dy/dphi| * 4 mrad < 2 mrad). */
 static int test_controller_walk_follows_pattern(void)

@@ -172,9 +172,9 @@ static int test_dmp_teach_golden(void)
 
 /* Time scaling (eq 1-5): the path as a function of phase does not depend on
  * omega. (a) With the same phase step omega dt the y sequence is identical
- * and ydot scales exactly with omega. (b) At the same dt = 1 ms, omega = 5 and
+ * and ydot scales exactly with omega. (b) At the same dt = 1/1024 s, omega = 5 and
  * 10 rad/s give the same y(phi) on the limit cycle up to the first-order
- * Euler error of the two phase steps (0.005 and 0.01 rad): tolerance 2e-3 rad,
+ * Euler error of the two phase steps (4.9 and 9.8 mrad): tolerance 2e-3 rad,
  * which is (0.01 - 0.005)/2 * max|d^2y/dphi^2| (~0.7 rad here) rounded up. */
 static int test_dmp_time_scaling(void)
 {
