@@ -24,11 +24,13 @@ static cpg_scalar lwr_mul_p(cpg_scalar p, cpg_scalar a)
 {
     return cpg_mul_shift(p, a, LWR_P_FRAC);
 }
-/* g a b with a, b and the result in P format: (g a) b never overflows
- * (g a b <= P_00 for the RLS terms). */
-static cpg_scalar lwr_gab(cpg_scalar g, cpg_scalar a, cpg_scalar b)
+/* g a b with a, b and the result in P format, given ga = g a: (g a) b never
+ * overflows (g a b <= P_00 for the RLS terms). */
+static cpg_scalar lwr_gab(cpg_scalar g, cpg_scalar ga, cpg_scalar a, cpg_scalar b)
 {
-    return cpg_mul_shift(cpg_mul(g, a), b, LWR_P_FRAC);
+    (void)g;
+    (void)a;
+    return cpg_mul_shift(ga, b, LWR_P_FRAC);
 }
 #else
 #define LWR_P0_MAX CPG_SCALAR_MAX
@@ -40,8 +42,9 @@ static cpg_scalar lwr_mul_p(cpg_scalar p, cpg_scalar a)
 {
     return cpg_mul(p, a);
 }
-static cpg_scalar lwr_gab(cpg_scalar g, cpg_scalar a, cpg_scalar b)
+static cpg_scalar lwr_gab(cpg_scalar g, cpg_scalar ga, cpg_scalar a, cpg_scalar b)
 {
+    (void)ga;
     return cpg_mul(g, cpg_mul(a, b));
 }
 #endif
@@ -270,12 +273,13 @@ static void lwr_rls_kernel(cpg_lwr *lwr, int k, cpg_scalar psi, cpg_scalar x0, c
     cpg_scalar den = cpg_add(lambda, cpg_mul(psi, xpx)); /* >= lambda > 0 */
     cpg_scalar e = cpg_sub(target, cpg_add(cpg_mul(w[0], x0), cpg_mul(w[1], x1)));
     cpg_scalar g = cpg_div(psi, den); /* gain: psi P_new x = g P x */
-    cpg_scalar n0 = cpg_add(w[0], lwr_mul_p(cpg_mul(g, px0), e));
-    cpg_scalar n1 = cpg_add(w[1], lwr_mul_p(cpg_mul(g, px1), e));
+    const cpg_scalar gp0 = cpg_mul(g, px0), gp1 = cpg_mul(g, px1);
+    cpg_scalar n0 = cpg_add(w[0], lwr_mul_p(gp0, e));
+    cpg_scalar n1 = cpg_add(w[1], lwr_mul_p(gp1, e));
     cpg_scalar q[3];
-    q[0] = cpg_sub(p[0], lwr_gab(g, px0, px0));
-    q[1] = cpg_sub(p[1], lwr_gab(g, px0, px1));
-    q[2] = cpg_sub(p[2], lwr_gab(g, px1, px1));
+    q[0] = cpg_sub(p[0], lwr_gab(g, gp0, px0, px0));
+    q[1] = cpg_sub(p[1], lwr_gab(g, gp0, px0, px1));
+    q[2] = cpg_sub(p[2], lwr_gab(g, gp1, px1, px1));
     if (lambda != CPG_S(1.0)) /* x / 1 is exact in both builds: skip three divisions */
     {
         q[0] = cpg_div(q[0], lambda);

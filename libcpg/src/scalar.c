@@ -273,28 +273,47 @@ cpg_scalar cpg_acos(cpg_scalar x)
 }
 
 #if defined(CPG_SCALAR_SPLIT_MULDIV)
+/* (u1 2^32 + u0) / v for u1 < v: long division in base 2^16 with two 32/16
+ * quotient digits (Knuth's algorithm D as in Hacker's Delight, divlu), so
+ * that the work is two 32-bit library divisions instead of 32 shift steps. */
+static uint32_t fixed_divlu(uint32_t u1, uint32_t u0, uint32_t v)
+{
+    const uint32_t b = 65536u;
+    const int s = 31 - fixed_msb(v); /* normalise: top bit of v set */
+    v <<= s;
+    const uint32_t vn1 = v >> 16, vn0 = v & 0xFFFFu;
+    const uint32_t un32 = (s == 0) ? u1 : (u1 << s) | (u0 >> (32 - s));
+    const uint32_t un10 = u0 << s;
+    const uint32_t un1 = un10 >> 16, un0 = un10 & 0xFFFFu;
+    uint32_t q1 = un32 / vn1, rhat = un32 - q1 * vn1;
+    while (q1 >= b || q1 * vn0 > b * rhat + un1) /* at most twice */
+    {
+        --q1;
+        rhat += vn1;
+        if (rhat >= b)
+            break;
+    }
+    const uint32_t un21 = un32 * b + un1 - q1 * v;
+    uint32_t q0 = un21 / vn1;
+    rhat = un21 - q0 * vn1;
+    while (q0 >= b || q0 * vn0 > b * rhat + un0)
+    {
+        --q0;
+        rhat += vn1;
+        if (rhat >= b)
+            break;
+    }
+    return q1 * b + q0;
+}
+
 cpg_scalar cpg_fixed_div64(int64_t n, uint32_t d)
 {
-    /* |n| / d by shift-and-subtract on a 32-bit remainder (d < 2^31, so the
-     * remainder never needs 33 bits); 32 bounded steps */
     const bool neg = n < 0;
     const uint64_t un = neg ? (uint64_t)(-n) : (uint64_t)n;
-    uint32_t r = (uint32_t)(un >> 32), lo = (uint32_t)un, q = 0;
-    if (r >= d)
+    const uint32_t u1 = (uint32_t)(un >> 32), u0 = (uint32_t)un;
+    if (u1 >= d)
         return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX; /* quotient >= 2^32 */
-    if (d == 0x80000000u)
-        q = (r << 1) | (lo >> 31); /* the remainder below would need 33 bits */
-    for (int i = 0; i < 32 && d != 0x80000000u; ++i)
-    {
-        r = (r << 1) | (lo >> 31);
-        lo <<= 1;
-        q <<= 1;
-        if (r >= d)
-        {
-            r -= d;
-            q |= 1u;
-        }
-    }
+    const uint32_t q = (u1 == 0u) ? u0 / d : fixed_divlu(u1, u0, d);
     return cpg_sat64(neg ? -(int64_t)q : (int64_t)q);
 }
 #endif

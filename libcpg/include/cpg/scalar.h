@@ -113,7 +113,29 @@ static inline cpg_scalar cpg_mul_shift(cpg_scalar a, cpg_scalar b, int shift)
 }
 static inline cpg_scalar cpg_mul(cpg_scalar a, cpg_scalar b)
 {
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
+    /* On magnitudes, all in 32 bits: |a b| = Ah Bh 2^32 + (Ah Bl + Al Bh) 2^16 +
+     * Al Bl; the rounding constant 2^15 (2^15 - 1 for a negative product)
+     * reproduces floor((a b + 2^15) / 2^16) exactly. */
+    const bool neg = (a < 0) != (b < 0);
+    const uint32_t ua = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+    const uint32_t ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
+    const uint32_t ah = ua >> 16, al = ua & 0xFFFFu, bh = ub >> 16, bl = ub & 0xFFFFu;
+    const uint32_t hh = ah * bh;
+    if (hh >= 0x8000u)
+        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
+    uint32_t r = (hh << 16) + ((al * bl + (neg ? 0x7FFFu : 0x8000u)) >> 16);
+    const uint32_t m1 = ah * bl, m2 = al * bh; /* each < 2^31 */
+    r += m1;
+    if (r < m1)
+        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
+    r += m2;
+    if (r < m2 || r > 0x7FFFFFFFu)
+        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
+    return neg ? -(cpg_scalar)r : (cpg_scalar)r;
+#else
     return cpg_mul_shift(a, b, CPG_FRAC_BITS);
+#endif
 }
 #if defined(CPG_SCALAR_SPLIT_MULDIV)
 /// Fixed only, Cortex-M0: n / d truncated toward zero and saturated, for
