@@ -9,6 +9,7 @@ cpg_gait_def cpg_gait_default_def(void)
     d.r0 = CPG_S(1.0);
     d.mu = CPG_S(1.0);
     d.refractory_s = CPG_S(0.1);
+    d.min_swing_s = CPG_S(0.03);
     d.meas_ratio_max = CPG_S(2.0);
     d.omega_min = CPG_S(1.0);
     d.omega_max = CPG_S(40.0);
@@ -28,11 +29,13 @@ cpg_status cpg_gait_init(cpg_gait *gait, const cpg_gait_def *def)
     CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
     if (!cpg_isfinite(def->omega0) || !cpg_isfinite(def->K) || !cpg_isfinite(def->r0) ||
         !cpg_isfinite(def->mu) || !cpg_isfinite(def->refractory_s) ||
+        !cpg_isfinite(def->min_swing_s) ||
         !cpg_isfinite(def->meas_ratio_max) || !cpg_isfinite(def->omega_min) ||
         !cpg_isfinite(def->omega_max))
         return CPG_ERR_NUMERIC;
     if (def->omega0 <= CPG_S(0.0) || def->K < CPG_S(0.0) || def->K > CPG_S(1.0) ||
         def->r0 < CPG_S(0.0) || def->mu <= CPG_S(0.0) || def->refractory_s < CPG_S(0.0) ||
+        def->min_swing_s < CPG_S(0.0) ||
         (def->meas_ratio_max != CPG_S(0.0) && def->meas_ratio_max <= CPG_S(1.0)) ||
         def->omega_min <= CPG_S(0.0) || def->omega_max <= def->omega_min)
         return CPG_ERR_ARG;
@@ -63,6 +66,9 @@ void cpg_gait_reset(cpg_gait *gait)
     gait->steps = 0;
     gait->contact_prev[0] = false;
     gait->contact_prev[1] = false;
+    /* unknown history counts as long enough in the air */
+    gait->air_time[0] = d->min_swing_s;
+    gait->air_time[1] = d->min_swing_s;
 }
 
 /* pi / t_step, clamped (see the header). t_step > 0. */
@@ -134,7 +140,8 @@ cpg_status cpg_gait_step(cpg_gait *gait, const bool *contact, cpg_scalar dt, cpg
     {
         for (int leg = 0; leg < CPG_LEG_COUNT && strike == CPG_LEG_NONE; ++leg)
         {
-            bool touchdown = contact[leg] && !gait->contact_prev[leg];
+            bool touchdown = contact[leg] && !gait->contact_prev[leg] &&
+                             gait->air_time[leg] >= gait->def.min_swing_s;
             bool is_swing = !gait->def.alternate || leg != gait->stance_leg;
             if (touchdown && is_swing)
                 strike = leg;
@@ -146,8 +153,14 @@ cpg_status cpg_gait_step(cpg_gait *gait, const bool *contact, cpg_scalar dt, cpg
         if (s != CPG_OK)
             return s;
     }
-    gait->contact_prev[0] = contact[0];
-    gait->contact_prev[1] = contact[1];
+    for (int leg = 0; leg < CPG_LEG_COUNT; ++leg)
+    {
+        gait->contact_prev[leg] = contact[leg];
+        /* counted up to min_swing_s only: all the test needs, and no overflow */
+        gait->air_time[leg] =
+            contact[leg] ? CPG_S(0.0)
+                         : cpg_min(cpg_add(gait->air_time[leg], dt), gait->def.min_swing_s);
+    }
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
         (void)cpg_osc_step(&gait->osc[j], dt); /* dt validated above */
     gait->t_since_strike = cpg_add(gait->t_since_strike, dt);

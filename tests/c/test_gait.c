@@ -244,6 +244,7 @@ static int test_gait_chatter(void)
             CPG_ENSURE(log.t_step[n] == ticks[n - 1] * DT);
     }
     d.refractory_s = S(0.0);
+    d.min_swing_s = S(0.0);
     d.alternate = false;
     if (init_gait(&g, &d))
         return 1;
@@ -286,6 +287,43 @@ static int test_gait_refractory(void)
         }
     }
     CPG_ENSURE(strikes == 1 && at == 120);
+    return 0;
+}
+
+/* Lift-off bounce: the trailing foot lifts 140 ticks after a strike, touches
+ * again for one tick 10 ticks later and lifts for good; that touchdown comes
+ * 150 ticks (146 ms) after the strike, past the refractory time, but after
+ * only 10 ms in the air, so with min_swing_s = 0.03 s it is not a heel strike; the real
+ * touchdown at 300 ticks is. With min_swing_s = 0 the bounce is taken as the
+ * strike (the failure mode the field exists for). */
+static int test_gait_liftoff_bounce(void)
+{
+    const double min_swing[2] = {0.03, 0.0};
+    const int first_strike_at[2] = {300, 150};
+    for (int v = 0; v < 2; ++v)
+    {
+        cpg_gait_def d = cpg_gait_default_def();
+        d.min_swing_s = S(min_swing[v]);
+        cpg_gait g;
+        if (init_gait(&g, &d))
+            return 1;
+        cpg_gait_event ev;
+        bool c[2] = {true, true}; /* left strikes, right still down */
+        CPG_ENSURE_OK(cpg_gait_step(&g, c, S(DT), &ev));
+        CPG_ENSURE(ev.heel_strike == CPG_LEG_LEFT);
+        int at = -1;
+        for (int k = 1; k < 400 && at < 0; ++k)
+        {
+            c[CPG_LEG_RIGHT] = k < 140 || k == 150 || k >= 300;
+            CPG_ENSURE_OK(cpg_gait_step(&g, c, S(DT), &ev));
+            if (ev.heel_strike != CPG_LEG_NONE)
+            {
+                CPG_ENSURE(ev.heel_strike == CPG_LEG_RIGHT);
+                at = k;
+            }
+        }
+        CPG_ENSURE(at == first_strike_at[v]);
+    }
     return 0;
 }
 
@@ -345,6 +383,7 @@ static int test_gait_paper_literal_golden(void)
         cpg_gait_def d = cpg_gait_default_def();
         d.K = S(row[0]);
         d.refractory_s = S(0.0);
+        d.min_swing_s = S(0.0);
         d.meas_ratio_max = S(0.0);
         d.alternate = false;
         d.omega_min = S(0.01);
@@ -503,6 +542,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_gait_phase_reset);
     CPG_RUN(test_gait_chatter);
     CPG_RUN(test_gait_refractory);
+    CPG_RUN(test_gait_liftoff_bounce);
     CPG_RUN(test_gait_clamps);
     CPG_RUN(test_gait_paper_literal_golden);
     CPG_RUN(test_gait_no_adapt_and_set_omega);

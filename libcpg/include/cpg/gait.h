@@ -9,12 +9,13 @@
 ///   T_step = time between consecutive heel strikes of alternating feet.
 /// A heel strike is a touchdown (contact false -> true) of the swing foot (the
 /// foot that is not the current stance foot), at least refractory_s after the
-/// previous strike. Contact chatter after a touchdown therefore produces one
-/// strike. The measured frequency pi/T_step is clamped to
+/// previous strike, and only after that foot has been off the ground for at
+/// least min_swing_s (a bounce right after lift-off is not a touchdown).
+/// Contact chatter after a touchdown therefore produces one strike. The measured frequency pi/T_step is clamped to
 /// [omega_hat / meas_ratio_max, omega_hat * meas_ratio_max] and to
 /// [omega_min, omega_max], so one missed or spurious event cannot throw
 /// omega_hat far away. The paper's literal behaviour is recovered with
-/// refractory_s = 0, meas_ratio_max = 0 (off), alternate = false and wide
+/// refractory_s = 0, min_swing_s = 0, meas_ratio_max = 0 (off), alternate = false and wide
 /// omega_min/omega_max.
 ///
 /// | parameter      | default | unit  |
@@ -24,6 +25,7 @@
 /// | adapt          | true    | -     |
 /// | r0, mu         | 1, 1    | -     |
 /// | refractory_s   | 0.1     | s     |
+/// | min_swing_s    | 0.03    | s     |
 /// | meas_ratio_max | 2       | -     |
 /// | omega_min/max  | 1 / 40  | rad/s |
 /// | alternate      | true    | -     |
@@ -63,6 +65,7 @@ typedef struct cpg_gait_def
     cpg_scalar r0;             ///< Relative amplitude of every oscillator, >= 0 [-].
     cpg_scalar mu;             ///< Amplitude gain, > 0 [-].
     cpg_scalar refractory_s;   ///< Minimum time between heel strikes, >= 0 [s].
+    cpg_scalar min_swing_s;    ///< Minimum time a foot is off the ground before its touchdown counts, >= 0 [s].
     cpg_scalar meas_ratio_max; ///< Clamp of pi/T_step relative to omega_hat, 0 (off) or > 1 [-].
     cpg_scalar omega_min;      ///< Lower clamp of pi/T_step, > 0 [rad/s].
     cpg_scalar omega_max;      ///< Upper clamp of pi/T_step, > omega_min [rad/s].
@@ -89,6 +92,7 @@ typedef struct cpg_gait
     int stance_leg;               ///< Leg of the last heel strike (cpg_leg), or CPG_LEG_NONE.
     uint32_t steps;               ///< Heel strikes so far [-].
     bool contact_prev[CPG_LEG_COUNT]; ///< Contact booleans of the previous tick.
+    cpg_scalar air_time[CPG_LEG_COUNT]; ///< Time each foot has been off the ground, counted up to min_swing_s [s].
     cpg_gait_def def;             ///< Copy of the def.
 } cpg_gait;
 
