@@ -56,6 +56,27 @@ static inline bool cpg_is_saturated(cpg_scalar a)
 {
     return a == CPG_SCALAR_MAX || a == CPG_SCALAR_MIN;
 }
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+/* 32-bit sum with overflow detection (cheaper than 64-bit on Thumb-1); the
+ * same result as the saturated 64-bit sum below. */
+static inline cpg_scalar cpg_sat_sum32(cpg_scalar a, cpg_scalar b, uint32_t r)
+{
+    if ((int32_t)((((uint32_t)a ^ r) & ((uint32_t)b ^ r))) < 0)
+        return a < 0 ? CPG_SCALAR_MIN : CPG_SCALAR_MAX; /* overflow: a, b same sign */
+    return r == 0x80000000u ? CPG_SCALAR_MIN : (cpg_scalar)r;
+}
+static inline cpg_scalar cpg_add(cpg_scalar a, cpg_scalar b)
+{
+    return cpg_sat_sum32(a, b, (uint32_t)a + (uint32_t)b);
+}
+static inline cpg_scalar cpg_sub(cpg_scalar a, cpg_scalar b)
+{
+    /* a - b = a + (-b); -INT32_MIN is handled by the 64-bit path */
+    if (b == INT32_MIN)
+        return cpg_sat64((int64_t)a - (int64_t)b);
+    return cpg_sat_sum32(a, -b, (uint32_t)a - (uint32_t)b);
+}
+#else
 static inline cpg_scalar cpg_add(cpg_scalar a, cpg_scalar b)
 {
     return cpg_sat64((int64_t)a + (int64_t)b);
@@ -64,6 +85,7 @@ static inline cpg_scalar cpg_sub(cpg_scalar a, cpg_scalar b)
 {
     return cpg_sat64((int64_t)a - (int64_t)b);
 }
+#endif
 static inline cpg_scalar cpg_neg(cpg_scalar a)
 {
     return cpg_sat64(-(int64_t)a);
