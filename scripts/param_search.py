@@ -4,10 +4,10 @@
 Starts from the paper's Table II (r0 0.7, y_m hip 0 / knee 0.35, Kp 8 / 6, Kd 0.05)
 and varies the PD damping Kd, a common scale of both Kp, and the hip offset y_m_hip
 (0 as in Table II, or 'sym': centre the heel-strike posture, see walker.cpp).
-Each candidate walks from standing for --duration s from omega0 = 4.78 and from 10
-rad/s (K = 0.5). A candidate *walks* if neither run falls, the last 10 omega-hat
-values stay within 5 % and no stance foot slips more than 10 mm in the last 10
-steps. Among walking candidates the one closest to Table II (fewest changed values,
+Each candidate walks from standing for --duration s in the 9 target combinations
+(omega0 4.19 / 4.78 / 10 x K 0.2 / 0.5 / 0.8). A candidate *walks* if no run falls, the
+last 10 omega-hat values of each run stay within 5 % and no stance foot slides more than
+10 mm per step in the last 10 steps. Among walking candidates the one closest to Table II (fewest changed values,
 then smallest change of Kd) is chosen: the search never looks at the pendulum
 estimate, so the adapted frequency it lands on is a result, not a fit.
 
@@ -57,36 +57,38 @@ def kinematic_touchdown_phase(s: "sim.Sim") -> float:
 
 
 def evaluate(params: dict, duration: float) -> dict:
-    """Walk from omega0 = 4.78 and 10 rad/s; return the walking measures."""
+    """Walk from standing for the 9 target combinations (omega0 4.19 / 4.78 / 10 x
+    K 0.2 / 0.5 / 0.8); return the walking measures."""
     out = dict(params)
-    finals = []
-    ok = True
-    for w0 in (4.78, 10.0):
-        s = sim.Sim(**SOURCE, log=False, omega0=w0, K=0.5, kd=params["kd"],
-                    kp_hip=8.0 * params["kp_scale"], kp_knee=6.0 * params["kp_scale"],
-                    y_m_hip=params["y_m_hip"], r0=params["r0"], y_m_knee=params["y_m_knee"])
-        if w0 == 4.78:
-            out["kin_touchdown_rad"] = round(kinematic_touchdown_phase(s), 3)
-        s.run(duration)
-        m = s.summary()
-        om = np.array(m["omega_per_step"][-10:])
-        slip = max(m["slip_per_step_m"][-10:]) if m["slip_per_step_m"] else float("nan")
-        spread = float(np.ptp(om) / om.mean()) if len(om) >= 10 else float("inf")
-        walked = (not m["fell"]) and spread < 0.05 and slip < 0.010
-        ok = ok and walked
-        key = "w0_%g" % w0
-        out[key + "_fell_s"] = m["fall_time_s"] if m["fell"] else ""
-        out[key + "_omega"] = round(float(om.mean()), 3) if len(om) else ""
-        out[key + "_spread"] = round(spread, 4)
-        out[key + "_slip_mm"] = round(1000 * slip, 2)
-        if walked:
-            finals.append(float(om.mean()))
-        if w0 == 4.78:
-            out["speed_mps"] = round(m["speed_mps"], 3)
-            out["cot"] = round(m["cost_of_transport"], 3) if m["cost_of_transport"] is not None else ""
-            out["step_s"] = round(m["step_time_mean_s"], 4) if m["step_time_mean_s"] is not None else ""
-    out["walks"] = ok
-    out["omega_star"] = round(float(np.mean(finals)), 3) if ok else ""
+    finals, falls, spreads, slips = [], 0, [], []
+    for w0 in (4.19, 4.78, 10.0):
+        for K in (0.2, 0.5, 0.8):
+            s = sim.Sim(**SOURCE, log=False, omega0=w0, K=K, kd=params["kd"],
+                        kp_hip=8.0 * params["kp_scale"], kp_knee=6.0 * params["kp_scale"],
+                        y_m_hip=params["y_m_hip"], r0=params["r0"], y_m_knee=params["y_m_knee"])
+            if w0 == 4.78 and K == 0.5:
+                out["kin_touchdown_rad"] = round(kinematic_touchdown_phase(s), 3)
+            s.run(duration)
+            m = s.summary()
+            om = np.array(m["omega_per_step"][-10:])
+            falls += bool(m["fell"])
+            spreads.append(float(np.ptp(om) / om.mean()) if len(om) >= 10 else float("inf"))
+            slips.append(max(m["slip_per_step_m"][-10:]) if m["slip_per_step_m"] else float("inf"))
+            if not m["fell"] and len(om):
+                finals.append(float(om.mean()))
+            if w0 == 4.78 and K == 0.5:
+                out["first_fall_s"] = m["fall_time_s"] if m["fell"] else ""
+                out["speed_mps"] = round(m["speed_mps"], 3)
+                out["cot"] = round(m["cost_of_transport"], 3) if m["cost_of_transport"] is not None else ""
+                out["step_s"] = round(m["step_time_mean_s"], 4) if m["step_time_mean_s"] is not None else ""
+    out["falls_of_9"] = falls
+    out["spread_max"] = round(max(spreads), 4)
+    out["slip_max_mm"] = round(1000 * max(slips), 2)
+    out["walks"] = falls == 0 and max(spreads) < 0.05 and max(slips) < 0.010
+    out["omega_star"] = round(float(np.mean(finals)), 3) if finals else ""
+    out["omega_range_pct"] = round(100 * float(np.ptp(finals) / np.mean(finals)), 2) if finals else ""
+    out["omega_min"] = round(min(finals), 3) if finals else ""
+    out["omega_max"] = round(max(finals), 3) if finals else ""
     out["changed"] = sum(1 for k in ("kd", "kp_scale", "y_m_hip") if params[k] != TABLE2[k])
     return out
 
@@ -104,21 +106,22 @@ def plot_wide(rows: list, path: Path) -> None:
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for r in rows:
-        for key, mk in (("w0_4.78_omega", "o"), ("w0_10_omega", "s")):
-            if r[key] != "":
-                ax.plot(r["kin_touchdown_rad"], r[key], mk, color="C0" if r["walks"] else "0.6",
-                        mfc="none" if mk == "s" else None)
+        if r["omega_star"] == "":
+            continue
+        c = "C0" if r["walks"] else "0.6"
+        ax.errorbar(r["kin_touchdown_rad"], r["omega_star"], fmt="o", color=c, capsize=2,
+                    yerr=[[r["omega_star"] - r["omega_min"]], [r["omega_max"] - r["omega_star"]]])
         ax.annotate("r0 %.1f, y_m_knee %.2f" % (r["r0"], r["y_m_knee"]),
-                    (r["kin_touchdown_rad"], r["w0_4.78_omega"] or 0), fontsize=6, xytext=(3, 3),
+                    (r["kin_touchdown_rad"], r["omega_star"]), fontsize=6, xytext=(3, 3),
                     textcoords="offset points")
     ax.axvline(np.pi, color="k", ls=":", lw=1)
     ax.axhline(7.874, color="C3", ls=":", lw=1)
     ax.text(np.pi, ax.get_ylim()[1], " pi", va="top", fontsize=8)
     ax.text(ax.get_xlim()[0], 7.874, " pendulum 7.87", va="bottom", fontsize=7, color="C3")
     ax.set_xlabel("stance-leg phase at which the swing foot lands under perfect tracking [rad]")
-    ax.set_ylabel("adapted omega (last 10 steps) [rad/s]")
-    ax.set_title("Where eq (19) lands is set by the pattern's touchdown phase (o: omega0 4.78, "
-                 "square: 10; blue walks, grey irregular)", fontsize=8)
+    ax.set_ylabel("adapted omega, mean of the runs that did not fall [rad/s]")
+    ax.set_title("Where eq (19) lands is set by the pattern's touchdown phase "
+                 "(bars: range over the 9 runs; blue: walks in all 9; grey: falls or irregular)", fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
@@ -147,14 +150,14 @@ def main() -> None:
         w = csv.DictWriter(f, fieldnames=cols)
         w.writeheader()
         w.writerows(rows)
-    show = ["kd", "kp_scale", "y_m_hip", "walks", "omega_star", "w0_4.78_fell_s", "w0_4.78_spread",
-            "w0_4.78_slip_mm", "speed_mps", "cot"]
+    show = ["kd", "kp_scale", "y_m_hip", "walks", "falls_of_9", "spread_max", "slip_max_mm", "omega_star",
+            "omega_range_pct", "speed_mps", "cot"]
     print("Stage 1: Table II pattern (r0 0.7, y_m_knee 0.35); PD and hip offset varied")
     table(rows, show)
     walking = [r for r in rows if r["walks"]]
     t2 = [r for r in rows if r["changed"] == 0][0]
-    print("\nTable II exactly: walks = %s (omega0 4.78: fell at %s s, spread %s, slip %s mm)"
-          % (t2["walks"], t2["w0_4.78_fell_s"] or "never", t2["w0_4.78_spread"], t2["w0_4.78_slip_mm"]))
+    print("\nTable II exactly: walks = %s (%d of 9 runs fell; last-10 omega spread up to %s; sliding up to %s mm)"
+          % (t2["walks"], t2["falls_of_9"], t2["spread_max"], t2["slip_max_mm"]))
     if not walking:
         print("no candidate walks")
         return
@@ -172,8 +175,8 @@ def main() -> None:
             w.writeheader()
             w.writerows(wide)
         print("\nStage 2 (informational): pattern varied around the chosen PD")
-        table(wide, ["r0", "y_m_knee", "kin_touchdown_rad", "walks", "omega_star", "w0_4.78_omega",
-                     "w0_10_omega", "w0_4.78_spread", "speed_mps", "cot", "step_s"])
+        table(wide, ["r0", "y_m_knee", "kin_touchdown_rad", "walks", "falls_of_9", "spread_max", "omega_star",
+                     "omega_range_pct", "speed_mps", "cot", "step_s"])
         plot_wide(wide, a.out / "fixed_point_vs_touchdown.png")
         print("kin_touchdown_rad: stance-leg phase at which the swing foot lands under perfect tracking;\n"
               "the fixed point needs pi = 3.142, so a pattern that lands early needs lag, i.e. a high omega")

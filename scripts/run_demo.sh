@@ -4,7 +4,7 @@
 # frequency adaptation, print the summary, write the figures and the GIF, and
 # measure the targets.
 #   bash scripts/run_demo.sh            # ~1 min on 2 cores
-# Outputs: figures/sim/*.png, walker.gif, summary.json, targets.json (committed),
+# Outputs: figures/sim/*.png, walker.gif, summary.json, targets.json, param_search.* (committed),
 #          build/demo/model.cpgmodel, walk.csv, walk_summary.json (not committed).
 # CPG_PIP_TARGET=DIR installs the package into DIR (PYTHONPATH) instead of the
 # current Python environment.
@@ -46,3 +46,6 @@ $PY scripts/sim_figures.py --model "$MODEL"
 
 echo "== targets (9 walks of 60 s)"
 $PY scripts/check_targets.py --model "$MODEL"
+
+echo "== parameter search (figures/sim/param_search.*, fixed_point_vs_touchdown.png)"
+$PY scripts/param_search.py --wide --model "$MODEL" | tee figures/sim/param_search.txt | tail -22
