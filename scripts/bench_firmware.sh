@@ -23,7 +23,7 @@ cfg() { # dir build-type extra-args...
 mkdir -p $B
 cfg $B/m4 Release
 cfg $B/m4-Os MinSizeRel
-cfg $B/m0 MinSizeRel -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS"
+cfg $B/m0 Release -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS"
 
 run() { # machine dir image -> "mean max ram"
   timeout 900 qemu-system-arm -M "$1" "${QEMU_FLAGS[@]}" -kernel "$2/firmware_stub/$3.elf" \
@@ -36,7 +36,7 @@ run() { # machine dir image -> "mean max ram"
 verdict() { [ "$1" -le "$2" ] && echo pass || echo FAIL; }
 
 echo "libcpg firmware figures ($(date -u +%Y-%m-%d), qemu-system-arm $(qemu-system-arm --version | head -1 | awk '{print $4}'), $(arm-none-eabi-gcc --version | head -1))"
-echo "M4F: Cortex-M4F float, mps2-an386, -O3 (Release); M0: Cortex-M0 Q16.16, microbit, -Os (MinSizeRel)"
+echo "M4F: Cortex-M4F float, mps2-an386, -O3 (Release); M0: Cortex-M0 Q16.16, microbit, -O3 (Release)"
 echo
 printf "%-34s %10s %10s %10s %8s\n" "instructions per tick (4 joints)" "mean" "max" "target" "verdict"
 for core in M4F M0; do

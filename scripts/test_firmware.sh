@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
 # Firmware checks (called by scripts/test_all.sh):
-#  1. cross-builds the Cortex-M4F float image (mps2-an386, -O3) and the
-#     Cortex-M0 Q16.16 image (microbit, stand-in for M0+, -Os: at -O2/-O3 gcc's
-#     inlining of the 64-bit fixed-point arithmetic costs 2 KB of stack in
-#     cpg_lwr_update) with cmake/arm-none-eabi.cmake;
+#  1. cross-builds the Cortex-M4F float image (mps2-an386) and the Cortex-M0
+#     Q16.16 image (microbit, stand-in for M0+), both -O3, with
+#     cmake/arm-none-eabi.cmake;
 #  2. runs the replay images (N = 25, runtime and on-line learning) under
 #     qemu-system-arm and compares their torques with the same firmware loop
 #     built for the host (FW_HOST): Q16.16 bit for bit; float within 1e-4 N m
@@ -47,7 +46,7 @@ echo "== firmware: cross builds (Cortex-M4F float, Cortex-M0 Q16.16)"
 cmake -S . -B $B/m4 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
   -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null 2>&1
 cmake -S . -B $B/m0 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
-  -DCMAKE_BUILD_TYPE=MinSizeRel -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON \
+  -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON \
   -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS" >/dev/null 2>&1
 cmake --build $B/m4 -j2 >/dev/null
 cmake --build $B/m0 -j2 >/dev/null

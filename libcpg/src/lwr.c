@@ -172,7 +172,7 @@ static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scala
 /* First kernel of the evaluation window around phi_w, in [0, N). */
 static int lwr_window_start(const cpg_lwr *lwr, cpg_scalar phi_w)
 {
-    int k_near = cpg_floor_int(cpg_add(cpg_div(phi_w, lwr->dc), CPG_S(0.5)));
+    int k_near = cpg_nearest_index(phi_w, lwr->dc);
     int k0 = k_near - lwr->n_half;
     k0 %= lwr->n_basis;
     if (k0 < 0)

@@ -156,7 +156,7 @@ cpg_scalar cpg_cos(cpg_scalar x)
 cpg_scalar cpg_exp(cpg_scalar x)
 {
     /* x log2(e) in Q20 (saturates only where exp does); constant error 3e-7 */
-    const int32_t y = cpg_mul_shift(x, 1512775, 16);
+    const int32_t y = cpg_mul(x, 1512775); /* = cpg_mul_shift(x, 1512775, 16) */
     const int n = (int)(y >> 20); /* floor */
     if (n >= 15)
         return CPG_SCALAR_MAX; /* exp(x) >= 32768 */

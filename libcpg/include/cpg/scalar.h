@@ -342,6 +342,17 @@ static inline bool cpg_is_saturated(cpg_scalar a)
 #define CPG_PI CPG_S(3.14159265358979)
 #define CPG_TWO_PI CPG_S(6.28318530717959)
 
+/// Index of the multiple of step nearest to x, floor(x / step + 1/2), for
+/// x >= 0 and step > 0 [-]. The fixed build computes it exactly with one
+/// 32-bit integer division when 2 x + step fits 32 bits.
+static inline int cpg_nearest_index(cpg_scalar x, cpg_scalar step)
+{
+#if defined(CPG_FIXED_POINT)
+    if (x >= 0 && step > 0 && (uint32_t)x < 0x7FFFFFFFu - (uint32_t)step)
+        return (int)((2u * (uint32_t)x + (uint32_t)step) / (2u * (uint32_t)step));
+#endif
+    return cpg_floor_int(cpg_add(cpg_div(x, step), CPG_S(0.5)));
+}
 static inline cpg_scalar cpg_min(cpg_scalar a, cpg_scalar b)
 {
     return a < b ? a : b;
