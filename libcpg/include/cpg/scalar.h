@@ -118,15 +118,33 @@ static inline cpg_scalar cpg_mul_shift(cpg_scalar a, cpg_scalar b, int shift)
 #if defined(CPG_SCALAR_SPLIT_MULDIV)
     if (shift >= 16)
     {
-        /* a b = hh 2^32 + mid 2^16 + lo; (a b + 2^(s-1)) >> s computed as
-         * ((hh 2^16 + mid + ((lo + 2^(s-1)) >> 16)) >> (s - 16)), exactly */
-        const int32_t ah = a >> 16, bh = b >> 16;
-        const uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
-        const uint32_t lo = al * bl;
-        const uint32_t c = (shift == 16) ? (lo + 0x8000u) >> 16 : (lo >> 16) + (1u << (shift - 17));
-        const int64_t t = (int64_t)(ah * bh) * 65536 + (int64_t)(ah * (int32_t)bl) +
-                          (int64_t)(bh * (int32_t)al) + (int64_t)c;
-        return cpg_sat64(t >> (shift - 16));
+        /* On magnitudes in 32 bits (as cpg_mul): |a b| = hh 2^32 + (m1 + m2) 2^16
+         * + lo; the rounding constant 2^(s-1) (minus one for a negative product)
+         * reproduces floor((a b + 2^(s-1)) / 2^s). Falls through to the 64-bit
+         * path when the upper part does not fit 32 bits. */
+        const bool neg = (a < 0) != (b < 0);
+        const uint32_t ua = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+        const uint32_t ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
+        const uint32_t ah = ua >> 16, al = ua & 0xFFFFu, bh = ub >> 16, bl = ub & 0xFFFFu;
+        const uint32_t hh = ah * bh;
+        if (hh < 0x8000u)
+        {
+            const uint32_t h = neg ? (1u << (shift - 1)) - 1u : 1u << (shift - 1);
+            uint32_t u = (hh << 16) + ((al * bl + (h & 0xFFFFu)) >> 16) + (h >> 16);
+            const uint32_t m1 = ah * bl, m2 = al * bh; /* each < 2^31 */
+            u += m1;
+            if (u >= m1)
+            {
+                u += m2;
+                if (u >= m2)
+                {
+                    const uint32_t r = u >> (shift - 16);
+                    if (r > 0x7FFFFFFFu)
+                        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
+                    return neg ? -(cpg_scalar)r : (cpg_scalar)r;
+                }
+            }
+        }
     }
 #endif
     /* >> of a negative int64_t is arithmetic on every supported compiler (gcc, clang) */
