@@ -74,7 +74,7 @@ class Sim:
         cfg = ffi.new("cpg_sim_config *")
         cfg[0] = lib.cpg_sim_paper_config() if paper else lib.cpg_sim_default_config()
         cfg.log = 1 if log else 0
-        self._keep = []
+        self._keep: list = []  # cffi strings referenced by cfg
         for key, value in options.items():
             if key == "adapt":
                 cfg.adapt = 1 if value else 0
@@ -123,8 +123,8 @@ class Sim:
 
     def run(self, seconds: float) -> bool:
         """Advance by a duration [s]. Returns False once the robot has fallen."""
-        if not seconds >= 0.0:
-            raise ValueError("seconds must be >= 0")
+        if not 0.0 <= seconds <= 1e6:
+            raise ValueError("seconds must be in [0, 1e6]")
         rc = lib.cpg_sim_run(self._sim, float(seconds))
         if rc == lib.CPG_SIM_ERR_CPG:
             raise SimError(rc, "controller error: %s" % self.summary().get("cpg_error"))

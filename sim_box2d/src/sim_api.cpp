@@ -121,7 +121,8 @@ extern "C"
 
     int cpg_sim_run(cpg_sim *sim, double seconds)
     {
-        if (sim == nullptr || !(seconds >= 0.0))
+        // at most 1e6 s (12 days of walking), so the tick count fits a long
+        if (sim == nullptr || !(seconds >= 0.0) || !(seconds <= 1e6))
             return CPG_SIM_ERR_ARG;
         // duration rounded to the nearest tick
         const long n = static_cast<long>(seconds / sim->w.dt() + 0.5);

@@ -104,6 +104,11 @@ def test_bad_options_raise():
         sim.Sim(demo="/nonexistent/demo.csv")
     with pytest.raises(sim.SimError):
         sim.Sim(model="/nonexistent/model.cpgmodel")
+    s = sim.Sim(demo=DEMO)
+    with pytest.raises(ValueError):
+        s.run(-1.0)
+    with pytest.raises(ValueError):
+        s.step(-5)
 
 
 def test_pattern_legs_half_a_cycle_apart():
