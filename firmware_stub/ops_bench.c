@@ -75,6 +75,11 @@ int main(void)
     cpg_scalar f;
     MEASURE("OPS x10 lwr_predict", (cpg_lwr_predict(&lwr, x, CPG_S(0.7), &f), f));
     MEASURE("OPS x10 lwr_update", (cpg_lwr_update(&lwr, x, CPG_S(0.7), CPG_S(0.2)), x));
+    cpg_lwr_basis basis;
+    MEASURE("OPS x10 lwr_basis_eval", (cpg_lwr_basis_eval(&lwr, x, &basis), basis.den));
+    MEASURE("OPS x10 lwr_predict_basis", (cpg_lwr_predict_basis(&lwr, &basis, CPG_S(0.7), &f), f));
+    MEASURE("OPS x10 lwr_update_basis",
+            (cpg_lwr_update_basis(&lwr, &basis, CPG_S(0.7), CPG_S(0.2)), x));
     cpg_osc osc;
     cpg_osc_def od = cpg_osc_default_def();
     (void)cpg_osc_init(&osc, &od);
@@ -85,6 +90,12 @@ int main(void)
     MEASURE("OPS x10 dmp_step", (cpg_dmp_step(&dmp, &osc, CPG_S(0.001)), dmp.y));
     MEASURE("OPS x10 dmp_teach",
             (cpg_dmp_teach(&dmp, x, CPG_S(0.1), CPG_S(5.0), CPG_S(0.001), &f), f));
+    MEASURE("OPS x10 dmp_step_f", (cpg_dmp_step_f(&dmp, &osc, CPG_S(0.3), CPG_S(0.001)), dmp.y));
+    static cpg_gait gait;
+    cpg_gait_def gd = cpg_gait_default_def();
+    (void)cpg_gait_init(&gait, &gd);
+    const bool contact[2] = {true, false};
+    MEASURE("OPS x10 gait_step", (cpg_gait_step(&gait, contact, CPG_S(0.001), NULL), gait.time));
     cpg_pd pd;
     cpg_pd_def pdd = cpg_pd_default_def();
     (void)cpg_pd_init(&pd, &pdd);
