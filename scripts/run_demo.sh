@@ -10,6 +10,7 @@
 # current Python environment.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash scripts/setup.sh   # Debian and Python packages on a fresh machine
 PY=${PYTHON:-python3}
 BUILD=${CPG_DEMO_BUILD:-build/demo}
 DEMO=data/gait/opensim_subject01_walk_right_cycle.csv
