@@ -4,7 +4,8 @@
  * switches through the HAL, runs cpg_controller_tick, and writes the torques.
  * Any sensor out of range or controller error takes the safe-stop path
  * (torques zero, drivers off, latched). The learned model is compiled in
- * (data/fw_model.h, generated from the bundled human gait cycle).
+ * (data/fw_model25.h or fw_model50.h, `python -m cpg export-header` of a batch
+ * fit of the bundled human gait cycle; tools/gen_data.sh regenerates them).
  *
  * Measurement (QEMU, run with -icount shift=0: one instruction per ns): the
  * SysTick down-counter is read around cpg_controller_tick; a calibration loop
@@ -17,7 +18,6 @@
 #include "hal.h"
 
 #include "cpg/cpg.h"
-#include "fw_model.h"
 
 #include <stdint.h>
 
@@ -39,14 +39,27 @@
 #endif
 #define FW_TICK_HZ 1000u
 
-#define FW_CAT2(a, b) a##b
-#define FW_CAT(a, b) FW_CAT2(a, b)
-#define FW_W_HIP FW_CAT(fw_model_hip_w, FW_N_BASIS)
-#define FW_W_KNEE FW_CAT(fw_model_knee_w, FW_N_BASIS)
+/* the learned model (python -m cpg export-header), one header per kernel count */
+#if FW_N_BASIS == 25
+#include "fw_model25.h"
+#define FW_MODEL_H FW_MODEL25_H
+#define FW_MODEL_ALPHA_Z FW_MODEL25_ALPHA_Z
+#define FW_MODEL_BETA_Z FW_MODEL25_BETA_Z
+#define FW_W_HIP fw_model25_w_hip
+#define FW_W_KNEE fw_model25_w_knee
+#elif FW_N_BASIS == 50
+#include "fw_model50.h"
+#define FW_MODEL_H FW_MODEL50_H
+#define FW_MODEL_ALPHA_Z FW_MODEL50_ALPHA_Z
+#define FW_MODEL_BETA_Z FW_MODEL50_BETA_Z
+#define FW_W_HIP fw_model50_w_hip
+#define FW_W_KNEE fw_model50_w_knee
+#else
+#error "FW_N_BASIS must be 25 or 50 (data/fw_model25.h, data/fw_model50.h)"
+#endif
 
 static cpg_controller fw_ctl;
 static cpg_scalar fw_storage[CPG_CONTROLLER_STORAGE_LEN(FW_N_BASIS, FW_LEARN)];
-static cpg_scalar fw_weights[CPG_TYPE_COUNT][2 * FW_N_BASIS];
 static volatile bool fw_done;
 
 /* per-tick measurement, SysTick counts */
@@ -81,15 +94,15 @@ static int fw_init(void)
 {
     cpg_controller_def def = cpg_controller_default_def();
     def.lwr.n_basis = FW_N_BASIS;
-    def.lwr.h = cpg_mul(CPG_S(2.5), cpg_from_int(FW_N_BASIS)); /* PAPER.md 1.3 */
+    def.lwr.h = FW_MODEL_H; /* kernels and DMP gains as learned */
     def.lwr.learn = FW_LEARN != 0;
-    for (int k = 0; k < 2 * FW_N_BASIS; ++k)
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
     {
-        fw_weights[CPG_TYPE_HIP][k] = cpg_from_float(FW_W_HIP[k]);
-        fw_weights[CPG_TYPE_KNEE][k] = cpg_from_float(FW_W_KNEE[k]);
+        def.dmp[t].alpha_z = FW_MODEL_ALPHA_Z;
+        def.dmp[t].beta_z = FW_MODEL_BETA_Z;
     }
-    def.weights[CPG_TYPE_HIP] = fw_weights[CPG_TYPE_HIP];
-    def.weights[CPG_TYPE_KNEE] = fw_weights[CPG_TYPE_KNEE];
+    def.weights[CPG_TYPE_HIP] = FW_W_HIP; /* copied into storage by init */
+    def.weights[CPG_TYPE_KNEE] = FW_W_KNEE;
     return (int)cpg_controller_init(&fw_ctl, &def, fw_storage,
                                     sizeof fw_storage / sizeof fw_storage[0]);
 }

@@ -104,7 +104,7 @@ for v in float q16; do
   cmake -S . -B $B/host-$v -G Ninja -DCMAKE_BUILD_TYPE=Release -DCPG_FIXED_POINT=$([ $v = q16 ] && echo ON || echo OFF) \
     -DCPG_BUILD_TESTS=OFF -DCPG_BUILD_SIM=OFF -DCPG_BUILD_BENCH=OFF > /dev/null 2>&1
   cmake --build $B/host-$v --target cpg -j2 > /dev/null
-  cc -std=gnu99 -O2 -ffp-contract=off $def -Ilibcpg/include firmware_stub/tools/shortcuts.c \
+  cc -std=gnu99 -O2 -ffp-contract=off $def -Ilibcpg/include -Ifirmware_stub/data firmware_stub/tools/shortcuts.c \
     $B/host-$v/libcpg/libcpg.a -lm -o $B/host-$v/shortcuts
   $B/host-$v/shortcuts | sed 's/^SHORTCUT /  /'
 done

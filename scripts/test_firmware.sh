@@ -37,7 +37,7 @@ for v in float q16; do
       firmware_stub/hal_replay.c $B/host-$v/libcpg/libcpg.a -lm -o $B/host-$v/fw_host_l$learn
     $B/host-$v/fw_host_l$learn > $B/host-$v/replay_l$learn.log
   done
-  cc -std=gnu99 -O2 -ffp-contract=off $def -Ilibcpg/include -Ifirmware_stub/tools \
+  cc -std=gnu99 -O2 -ffp-contract=off $def -Ilibcpg/include -Ifirmware_stub/tools -Ifirmware_stub/data \
     firmware_stub/tools/agree.c firmware_stub/tools/fw_demo.c $B/host-$v/libcpg/libcpg.a -lm \
     -o $B/host-$v/agree
 done

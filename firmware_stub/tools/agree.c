@@ -1,7 +1,7 @@
 /* Host agreement checks between the float and the Q16.16 builds; built once
  * against each (scripts/test_firmware.sh compares the outputs).
  *
- *   agree replay      the controller (N = 25, runtime, data/fw_model.h) over
+ *   agree replay      the controller (N = 25, runtime, data/fw_model25.h) over
  *                     the 10 s closed-loop sensor sequence of data/fw_replay.h;
  *                     prints the DMP outputs q_des (4 joints) per tick [rad].
  *   agree rls <csv>   on-line RLS learning of the bundled human cycle from zero
@@ -15,7 +15,7 @@
 
 #include "cpg/cpg.h"
 
-#include "../data/fw_model.h"
+#include "fw_model25.h"
 #include "../data/fw_replay.h"
 
 #include <math.h>
@@ -35,15 +35,15 @@ static cpg_scalar from_counts(int16_t v, int frac)
 
 static int run_replay(void)
 {
-    cpg_controller_def def = cpg_controller_default_def();
-    static cpg_scalar w[2][50];
-    for (int k = 0; k < 50; ++k)
+    cpg_controller_def def = cpg_controller_default_def(); /* as firmware_stub/main.c */
+    def.lwr.h = FW_MODEL25_H;
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
     {
-        w[0][k] = cpg_from_float(fw_model_hip_w25[k]);
-        w[1][k] = cpg_from_float(fw_model_knee_w25[k]);
+        def.dmp[t].alpha_z = FW_MODEL25_ALPHA_Z;
+        def.dmp[t].beta_z = FW_MODEL25_BETA_Z;
     }
-    def.weights[0] = w[0];
-    def.weights[1] = w[1];
+    def.weights[CPG_TYPE_HIP] = fw_model25_w_hip;
+    def.weights[CPG_TYPE_KNEE] = fw_model25_w_knee;
     static cpg_scalar storage[CPG_CONTROLLER_STORAGE_LEN(25, 0)];
     static cpg_controller ctl;
     if (cpg_controller_init(&ctl, &def, storage, sizeof storage / sizeof storage[0]) != CPG_OK)

@@ -13,7 +13,7 @@
  * Usage: gen_replay <out.h> */
 #include "cpg/cpg.h"
 
-#include "../data/fw_model.h"
+#include "fw_model25.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -50,9 +50,15 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: gen_replay <out.h>\n");
         return 1;
     }
-    cpg_controller_def def = cpg_controller_default_def();
-    def.weights[CPG_TYPE_HIP] = fw_model_hip_w25;
-    def.weights[CPG_TYPE_KNEE] = fw_model_knee_w25;
+    cpg_controller_def def = cpg_controller_default_def(); /* as firmware_stub/main.c */
+    def.lwr.h = FW_MODEL25_H;
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        def.dmp[t].alpha_z = FW_MODEL25_ALPHA_Z;
+        def.dmp[t].beta_z = FW_MODEL25_BETA_Z;
+    }
+    def.weights[CPG_TYPE_HIP] = fw_model25_w_hip;
+    def.weights[CPG_TYPE_KNEE] = fw_model25_w_knee;
     static float storage[CPG_CONTROLLER_STORAGE_LEN(25, 0)];
     cpg_controller ctl;
     if (cpg_controller_init(&ctl, &def, storage, sizeof storage / sizeof storage[0]) != CPG_OK)

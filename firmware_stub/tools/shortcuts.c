@@ -9,26 +9,24 @@
  * both in rad and relative to max |f|. Prints "SHORTCUT ..." lines. */
 #include "cpg/cpg.h"
 
-#include "../data/fw_model.h"
+#include "fw_model25.h"
+#include "fw_model50.h"
 
 #include <math.h>
 #include <stdio.h>
 
-static void run(const char *name, const float *wf, int n)
+static void run(const char *name, const cpg_scalar *w, int n, cpg_scalar h_s)
 {
     cpg_lwr_def d = cpg_lwr_default_def();
     d.n_basis = n;
-    d.h = cpg_from_float(2.5f * (float)n);
+    d.h = h_s;
     d.learn = false;
     static cpg_scalar st[CPG_LWR_STORAGE_LEN(64, 0)];
     cpg_lwr lwr;
     if (cpg_lwr_init(&lwr, &d, st, sizeof st / sizeof st[0]) != CPG_OK)
         return;
-    cpg_scalar w[128];
-    for (int k = 0; k < 2 * n; ++k)
-        w[k] = cpg_from_float(wf[k]);
     (void)cpg_lwr_set_weights(&lwr, w, 2u * (size_t)n);
-    const double h = 2.5 * n, r = (double)cpg_to_float(cpg_from_float(0.7f)), dc = 2.0 * M_PI / n;
+    const double h = (double)cpg_to_float(h_s), r = (double)cpg_to_float(cpg_from_float(0.7f)), dc = 2.0 * M_PI / n;
     double e_win = 0.0, e_lib = 0.0, f_max = 0.0;
     for (int i = 0; i < 20000; ++i)
     {
@@ -39,7 +37,8 @@ static void run(const char *name, const float *wf, int n)
         for (int k = 0; k < n; ++k)
         {
             const double psi = exp(h * (cos(phi - k * dc) - 1.0));
-            const double loc = (double)wf[2 * k] * r * cos(phi) + (double)wf[2 * k + 1] * r * sin(phi);
+            const double loc = (double)cpg_to_float(w[2 * k]) * r * cos(phi) +
+                               (double)cpg_to_float(w[2 * k + 1]) * r * sin(phi);
             num += psi * loc;
             den += psi;
             int dk = ((k - k_near) % n + n) % n;
@@ -66,9 +65,9 @@ static void run(const char *name, const float *wf, int n)
 
 int main(void)
 {
-    run("hip", fw_model_hip_w25, 25);
-    run("knee", fw_model_knee_w25, 25);
-    run("hip", fw_model_hip_w50, 50);
-    run("knee", fw_model_knee_w50, 50);
+    run("hip", fw_model25_w_hip, 25, FW_MODEL25_H);
+    run("knee", fw_model25_w_knee, 25, FW_MODEL25_H);
+    run("hip", fw_model50_w_hip, 50, FW_MODEL50_H);
+    run("knee", fw_model50_w_knee, 50, FW_MODEL50_H);
     return 0;
 }
