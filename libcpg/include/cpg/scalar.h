@@ -368,6 +368,14 @@ static inline int cpg_nearest_index(cpg_scalar x, cpg_scalar step)
 #if defined(CPG_FIXED_POINT)
     if (x >= 0 && step > 0 && (uint32_t)x < 0x7FFFFFFFu - (uint32_t)step)
         return (int)((2u * (uint32_t)x + (uint32_t)step) / (2u * (uint32_t)step));
+#else
+    if (x >= CPG_S(0.0) && step > CPG_S(0.0))
+    {
+        /* q >= 1/2, so truncation is the floor (no floorf call) */
+        const cpg_scalar q = cpg_add(cpg_div(x, step), CPG_S(0.5));
+        if (q < CPG_S(2147483520.0))
+            return (int)q;
+    }
 #endif
     return cpg_floor_int(cpg_add(cpg_div(x, step), CPG_S(0.5)));
 }
