@@ -5,9 +5,17 @@
 /// only in this file.
 ///
 /// Fixed-point behavior: cpg_scalar is an int32_t holding value * 65536
-/// (range +-32768, resolution 1.5e-5). Add, sub, mul and div saturate instead of
-/// wrapping; mul and div round to nearest through int64_t. sin, cos and exp are
-/// table based (src/scalar.c documents their maximum error).
+/// (range +-32768, resolution 1.5e-5). Add, sub, mul and div saturate at
+/// +-CPG_SCALAR_MAX instead of wrapping (cpg_is_saturated() tells; the modules
+/// count it, e.g. cpg_lwr.n_saturated); mul rounds to nearest (ties up), div to
+/// nearest (ties away from zero), both exactly as the int64_t expressions. On
+/// cores without a 64-bit multiply or any divide (Cortex-M0/M0+/M23) the same
+/// results come from 32-bit operations. sin, cos, exp, sqrt, log and acos use
+/// integer tables and series, no libm and no soft-float (src/scalar.c gives
+/// the maximum errors; sin/cos/exp/log <= 1 LSB). Quantities that need another
+/// range keep their own format through cpg_mul_shift/cpg_div_shift (the RLS
+/// matrices P_k are Q7.24 inside lwr.c). Conversions from and to float read
+/// the IEEE-754 bits (integer only).
 #ifndef CPG_SCALAR_H
 #define CPG_SCALAR_H
 
