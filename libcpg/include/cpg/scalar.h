@@ -64,7 +64,16 @@ static inline bool cpg_is_saturated(cpg_scalar a)
 {
     return a == CPG_SCALAR_MAX || a == CPG_SCALAR_MIN;
 }
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) &&                         \
+    !defined(CPG_SCALAR_SPLIT_MULDIV)
+/* Cores without a 32x32->64 multiply or a divide instruction (Cortex-M0/M0+/
+ * M23): the exact sums, products and quotients from 32-bit operations, instead
+ * of the generic 64-bit library routines (__aeabi_lmul, __aeabi_ldivmod). Same
+ * results as the plain int64_t expressions (the tests' q16m0 variant defines
+ * CPG_SCALAR_SPLIT_MULDIV on the host to check that). */
+#define CPG_SCALAR_SPLIT_MULDIV 1
+#endif
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
 /* 32-bit sum with overflow detection (cheaper than 64-bit on Thumb-1); the
  * same result as the saturated 64-bit sum below. */
 static inline cpg_scalar cpg_sat_sum32(cpg_scalar a, cpg_scalar b, uint32_t r)
@@ -98,13 +107,6 @@ static inline cpg_scalar cpg_neg(cpg_scalar a)
 {
     return cpg_sat64(-(int64_t)a);
 }
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
-/* Cores without a 32x32->64 multiply or a divide instruction (Cortex-M0/M0+/
- * M23): the exact product and quotient from 32-bit operations, instead of the
- * generic 64-bit library routines (__aeabi_lmul, __aeabi_ldivmod). Same
- * results as the plain int64_t expressions used elsewhere. */
-#define CPG_SCALAR_SPLIT_MULDIV 1
-#endif
 
 /// Fixed only: the exact 64-bit product of the raw values [raw^2].
 static inline int64_t cpg_mul_wide(cpg_scalar a, cpg_scalar b)
