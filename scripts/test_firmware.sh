@@ -14,7 +14,9 @@
 #  4. a header/library scalar mismatch fails to link;
 #  5. host agreement of the two builds: DMP outputs over the 10 s closed-loop
 #     sensor sequence within 1e-3 rad; on-line RLS learning of the bundled human
-#     cycle in Q16.16 within 0.5 deg RMS of the demonstration.
+#     cycle in Q16.16 within 0.5 deg RMS of the demonstration;
+#  6. the C tests on the emulated core, with Cortex-M4F and Cortex-M0 code
+#     (FW_TARGET_TESTS=0 skips this, the slow part).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/firmware
@@ -51,8 +53,16 @@ cmake -S . -B $B/m0 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
 cmake --build $B/m4 -j2 >/dev/null
 cmake --build $B/m0 -j2 >/dev/null
 
-echo "== firmware: QEMU replays against the host build"
 fail=0
+echo "== firmware: flash budget of libcpg in the replay image (recorded; a regression fails)"
+for t in m4:11264 m0:34816; do
+  IFS=: read -r core budget <<<"$t"
+  fl=$(python3 firmware_stub/tools/mapsize.py $B/$core/firmware_stub/cpg_fw.map | awk '{print $12}')
+  if [ "$fl" -le "$budget" ]; then echo "$core: libcpg flash $fl B <= budget $budget B"
+  else echo "$core: libcpg flash $fl B exceeds the budget $budget B"; fail=1; fi
+done
+
+echo "== firmware: QEMU replays against the host build"
 for learn in 0 1; do
   img=cpg_fw; [ $learn = 1 ] && img=cpg_fw_n25_learn
   timeout 600 qemu-system-arm -M microbit "${QEMU_FLAGS[@]}" -kernel $B/m0/firmware_stub/$img.elf \
@@ -114,5 +124,24 @@ $B/host-float/agree rls "$CSV" | sed 's/^/float /'
 $B/host-q16/agree rls "$CSV" | sed 's/^/Q16.16 /' | tee $B/rls_q16.txt
 awk '{ if ($5 > 0.5) bad = 1 } END { exit bad }' $B/rls_q16.txt \
   || { echo "Q16.16 RLS learning above 0.5 deg RMS"; fail=1; }
+
+if [ "${FW_TARGET_TESTS:-1}" != 0 ]; then
+  # the C test suite itself on the emulated core (tests/CMakeLists.txt, CPG_TEST_ON_TARGET):
+  # Cortex-M4F code (float + Q16.16) and Cortex-M0 code (Q16.16 with the 32-bit
+  # arithmetic; ARMv6-M code runs on the mps2-an386 machine). FW_TARGET_TESTS=0 skips.
+  echo "== firmware: C tests on the emulated Cortex-M4F and with Cortex-M0 code"
+  for t in m4 m0; do
+    extra=(); [ $t = m0 ] && extra=(-DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS")
+    cmake -S . -B $B/tests-$t -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
+      -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_FIRMWARE=OFF -DCPG_WARNINGS_AS_ERRORS=ON "${extra[@]}" \
+      > $B/tests-$t.cmake.log 2>&1 || { cat $B/tests-$t.cmake.log; fail=1; continue; }
+    cmake --build $B/tests-$t -j2 > $B/tests-$t.build.log 2>&1 || { tail -20 $B/tests-$t.build.log; fail=1; continue; }
+    if ctest --test-dir $B/tests-$t --timeout 300 > $B/tests-$t.ctest.log 2>&1; then
+      echo "$t: $(grep 'tests passed' $B/tests-$t.ctest.log)"
+    else
+      grep -E "Failed|tests passed" $B/tests-$t.ctest.log; fail=1
+    fi
+  done
+fi
 
 [ $fail = 0 ] && echo "test_firmware: all checks passed" || { echo "test_firmware: FAILED"; exit 1; }
