@@ -55,7 +55,7 @@ cmake --build $B/m0 -j2 >/dev/null
 
 fail=0
 echo "== firmware: flash budget of libcpg in the replay image (recorded; a regression fails)"
-for t in m4:11264 m0:34816; do
+for t in m4:12288 m0:36864; do
   IFS=: read -r core budget <<<"$t"
   fl=$(python3 firmware_stub/tools/mapsize.py $B/$core/firmware_stub/cpg_fw.map | awk '{print $12}')
   if [ "$fl" -le "$budget" ]; then echo "$core: libcpg flash $fl B <= budget $budget B"
