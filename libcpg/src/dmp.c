@@ -72,7 +72,9 @@ cpg_status cpg_dmp_step_f(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar f, cpg_sc
     const cpg_scalar ydot = cpg_mul(osc->omega, cpg_add(dmp->z, f));
     const cpg_scalar y = cpg_add(dmp->y, cpg_mul(w_dt, cpg_add(dmp->z, f)));
     const cpg_scalar z = cpg_add(dmp->z, cpg_mul(w_dt, dmp_z_rate(dmp, dmp->y, dmp->z)));
-    if (!cpg_isfinite(y) || !cpg_isfinite(z) || !cpg_isfinite(ydot))
+    /* Q16.16: a state on the range limit diverged like a non-finite float one */
+    if (!cpg_isfinite(y) || !cpg_isfinite(z) || !cpg_isfinite(ydot) || cpg_is_saturated(y) ||
+        cpg_is_saturated(z) || cpg_is_saturated(ydot))
         return CPG_ERR_NUMERIC;
     dmp->y = y;
     dmp->z = z;

@@ -22,7 +22,9 @@
 /// | y_m       | 0       | rad  |
 /// | y0, z0    | 0       | rad  |
 ///
-/// Fixed-point behavior: y, z in +-32768 rad; Euler steps saturate instead of wrapping.
+/// Fixed-point behavior: y, z in +-32768 rad; Euler steps saturate instead of
+/// wrapping, and a step whose y, z or ydot lands on the range limit returns
+/// CPG_ERR_NUMERIC with the state unchanged (as a non-finite float state does).
 #ifndef CPG_DMP_H
 #define CPG_DMP_H
 
