@@ -21,7 +21,7 @@ static int leg_of(int joint)
 size_t cpg_controller_storage_len(int n_basis, bool learn)
 {
     size_t n = cpg_lwr_storage_len(n_basis, learn);
-    return 2u * n;
+    return n == 0 ? 0 : CPG_CONTROLLER_STORAGE_LEN(n_basis, learn);
 }
 
 cpg_controller_def cpg_controller_default_def(void)
@@ -132,7 +132,8 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     const size_t per = cpg_lwr_storage_len(def->lwr.n_basis, def->lwr.learn);
     if (per == 0)
         return CPG_ERR_ARG;
-    if (storage_len < 2u * per)
+    const size_t per_shared = CPG_LWR_SHARED_STORAGE_LEN(def->lwr.n_basis, def->lwr.learn);
+    if (storage_len < per + per_shared)
         return CPG_ERR_STORAGE;
     const size_t n_w = 2u * (size_t)def->lwr.n_basis;
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
@@ -164,7 +165,10 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     }
     for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
     {
-        s = cpg_lwr_init(&c.lwr[t], &def->lwr, storage + (size_t)t * per, per);
+        /* the knee regressor reuses the hip's centre tables (same kernels) */
+        s = (t == CPG_TYPE_HIP)
+                ? cpg_lwr_init(&c.lwr[t], &def->lwr, storage, per)
+                : cpg_lwr_init_shared(&c.lwr[t], &def->lwr, storage + per, per_shared, &c.lwr[0]);
         if (s == CPG_OK && def->weights[t] != NULL)
             s = cpg_lwr_set_weights(&c.lwr[t], def->weights[t], n_w);
         if (s == CPG_OK)

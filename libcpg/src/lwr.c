@@ -98,11 +98,9 @@ static int lwr_window_half(const cpg_lwr_def *def, cpg_scalar dc)
     return n_half;
 }
 
-cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
-                        size_t storage_len)
+/* Validation shared by both inits (NULL pointers and cookie checked by the caller). */
+static cpg_status lwr_check_def(const cpg_lwr_def *def)
 {
-    CPG_CHECK(lwr != NULL && def != NULL && storage != NULL, CPG_ERR_ARG);
-    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
     if (def->n_basis < 2 || def->n_basis > CPG_LWR_MAX_BASIS)
         return CPG_ERR_ARG;
     if (def->kernel != CPG_KERNEL_VON_MISES && def->kernel != CPG_KERNEL_GAUSSIAN)
@@ -114,14 +112,31 @@ cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storag
         def->lambda <= CPG_S(0.0) || def->lambda > CPG_S(1.0) || def->p0 <= CPG_S(0.0) ||
         def->p0 > LWR_P0_MAX)
         return CPG_ERR_ARG;
+    return CPG_OK;
+}
+
+/* Everything but the storage layout. */
+static void lwr_setup(cpg_lwr *lwr, const cpg_lwr_def *def)
+{
+    lwr->def = *def;
+    lwr->n_basis = def->n_basis;
+    lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(def->n_basis));
+    lwr->n_half = lwr_window_half(def, lwr->dc);
+}
+
+cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
+                        size_t storage_len)
+{
+    CPG_CHECK(lwr != NULL && def != NULL && storage != NULL, CPG_ERR_ARG);
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    const cpg_status st = lwr_check_def(def);
+    if (st != CPG_OK)
+        return st;
     if (storage_len < CPG_LWR_STORAGE_LEN(def->n_basis, def->learn))
         return CPG_ERR_STORAGE;
 
     const int n = def->n_basis;
-    lwr->def = *def;
-    lwr->n_basis = n;
-    lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(n));
-    lwr->n_half = lwr_window_half(def, lwr->dc);
+    lwr_setup(lwr, def);
     lwr->w = storage;
     lwr->cos_c = storage + 2 * n;
     lwr->sin_c = storage + 3 * n;
@@ -132,6 +147,28 @@ cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storag
         lwr->cos_c[k] = cpg_cos(c);
         lwr->sin_c[k] = cpg_sin(c);
     }
+    cpg_lwr_reset(lwr);
+    return CPG_OK;
+}
+
+cpg_status cpg_lwr_init_shared(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
+                               size_t storage_len, const cpg_lwr *centres)
+{
+    CPG_CHECK(lwr != NULL && def != NULL && storage != NULL && centres != NULL, CPG_ERR_ARG);
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    const cpg_status st = lwr_check_def(def);
+    if (st != CPG_OK)
+        return st;
+    if (centres->n_basis != def->n_basis || centres->cos_c == NULL || centres->sin_c == NULL)
+        return CPG_ERR_ARG;
+    if (storage_len < CPG_LWR_SHARED_STORAGE_LEN(def->n_basis, def->learn))
+        return CPG_ERR_STORAGE;
+
+    lwr_setup(lwr, def);
+    lwr->w = storage;
+    lwr->cos_c = centres->cos_c; /* c_k = 2 pi k / N depends on N only */
+    lwr->sin_c = centres->sin_c;
+    lwr->P = def->learn ? storage + 2 * def->n_basis : NULL;
     cpg_lwr_reset(lwr);
     return CPG_OK;
 }

@@ -83,7 +83,9 @@ static int test_controller_defaults(void)
     CPG_ENSURE_NEAR(D(d.pd[CPG_TYPE_KNEE].kd), 0.05, 2e-5);
     CPG_ENSURE_NEAR(D(d.startup_duration), 0.5, 0.0);
     CPG_ENSURE(d.startup_leg == CPG_LEG_LEFT);
-    CPG_ENSURE(cpg_controller_storage_len(25, true) == 2u * cpg_lwr_storage_len(25, true));
+    /* hip regressor: weights, centre cos/sin, P_k (7 N); knee: weights, P_k (5 N), its
+     * centre tables are the hip's (cpg_lwr_init_shared) */
+    CPG_ENSURE(cpg_controller_storage_len(25, true) == 12u * 25u);
     CPG_ENSURE(cpg_controller_storage_len(25, false) == CPG_CONTROLLER_STORAGE_LEN(25, 0));
     CPG_ENSURE(cpg_controller_storage_len(1, false) == 0);
     cpg_controller ctl;

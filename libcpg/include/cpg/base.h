@@ -71,6 +71,7 @@ CPG_API void cpg_assert_failed(const char *cond, const char *file, int line);
 #if defined(CPG_FIXED_POINT)
 #define cpg_osc_init cpg_osc_init_q16
 #define cpg_lwr_init cpg_lwr_init_q16
+#define cpg_lwr_init_shared cpg_lwr_init_shared_q16
 #define cpg_dmp_init cpg_dmp_init_q16
 #define cpg_gait_init cpg_gait_init_q16
 #define cpg_pd_init cpg_pd_init_q16

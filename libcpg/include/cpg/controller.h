@@ -65,8 +65,10 @@ typedef enum cpg_mode
     CPG_MODE_FAULT = 2    ///< Numeric fault: torques are zero until cpg_controller_reset.
 } cpg_mode;
 
-/// Caller storage in cpg_scalar elements: one regressor per joint type.
-#define CPG_CONTROLLER_STORAGE_LEN(n_basis, learn) (2u * CPG_LWR_STORAGE_LEN(n_basis, learn))
+/// Caller storage in cpg_scalar elements: one regressor per joint type, the
+/// knee's sharing the hip's centre tables.
+#define CPG_CONTROLLER_STORAGE_LEN(n_basis, learn)                                                 \
+    (CPG_LWR_STORAGE_LEN(n_basis, learn) + CPG_LWR_SHARED_STORAGE_LEN(n_basis, learn))
 
 /// Sensor readings of one tick.
 typedef struct cpg_sensors

@@ -42,6 +42,10 @@
 /// centre cos/sin (2N), and P_k (3N) when learning is enabled.
 #define CPG_LWR_STORAGE_LEN(n_basis, learn) ((size_t)(n_basis) * ((learn) ? 7u : 4u))
 
+/// Caller storage of a regressor that uses another's centre tables
+/// (cpg_lwr_init_shared): weights (2N), and P_k (3N) when learning.
+#define CPG_LWR_SHARED_STORAGE_LEN(n_basis, learn) ((size_t)(n_basis) * ((learn) ? 5u : 2u))
+
 /// Kernel shape.
 typedef enum cpg_kernel
 {
@@ -123,6 +127,13 @@ CPG_API cpg_lwr_def cpg_lwr_default_def(void);
 ///         CPG_ERR_STORAGE (storage_len short), CPG_ERR_NUMERIC (non-finite field).
 CPG_API cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
                                 size_t storage_len);
+/// As cpg_lwr_init, but the centre cos/sin tables are those of `centres` (a
+/// regressor with the same n_basis that outlives this one), so storage needs
+/// only CPG_LWR_SHARED_STORAGE_LEN elements (the controller's hip and knee
+/// regressors share one table).
+/// @return as cpg_lwr_init; CPG_ERR_ARG also for NULL centres or another n_basis.
+CPG_API cpg_status cpg_lwr_init_shared(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
+                                       size_t storage_len, const cpg_lwr *centres);
 /// Weights back to zero and P_k to p0 I.
 CPG_API void cpg_lwr_reset(cpg_lwr *lwr);
 
