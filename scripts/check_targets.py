@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The issue's walking targets, measured: 9 walks from standing (omega0 in
 {4.19, 4.78, 10} rad/s x K in {0.2, 0.5, 0.8}), 60 s each, with the sim's
-default (walking) parameters, plus the sim speed. Prints a table and PASS/FAIL
+default parameters (or --paper, --table2-walk, explicit values), plus the sim speed. Prints a table and PASS/FAIL
 per target; writes figures/sim/targets.json. Exit status 0 even if a target
 fails (it is a measurement, not a test); --strict makes failures exit 1.
 
@@ -24,7 +24,7 @@ from cpg import sim
 
 ROOT = Path(__file__).resolve().parents[1]
 DEMO = ROOT / "data" / "gait" / "opensim_subject01_walk_right_cycle.csv"
-SOURCE = {"demo": DEMO}  # or {"model": path} with --model
+SOURCE = {"demo": DEMO}  # sim.Sim keywords for every walk: model source (--model) and parameters
 PENDULUM = 7.874  # rad/s, eq (21) with sqrt(l_human / l_robot)
 
 
@@ -43,6 +43,25 @@ def steps_to_within(omegas: list, final: float, tol: float = 0.05) -> int:
     return n
 
 
+def batch_se(omegas: list, n: int = FINAL_STEPS, batches: int = 10) -> float:
+    """Standard error of the mean of the last n omega-hat values by batch means (batches of
+    n / batches steps, so that step-to-step correlation does not make it look smaller)."""
+    b = np.array(omegas[-n:], dtype=float).reshape(batches, -1).mean(axis=1)
+    return float(np.std(b, ddof=1) / np.sqrt(batches))
+
+
+def steps_to_within_smoothed(omegas: list, final: float, tol: float = 0.05, k: int = 5) -> int:
+    """As steps_to_within, on the centred k-step mean of omega-hat (step-to-step jitter
+    averaged out; each mean is counted at its centre step)."""
+    sm = np.convolve(np.asarray(omegas, dtype=float), np.ones(k) / k, mode="valid")
+    return steps_to_within(list(sm), final, tol) + (k - 1) // 2 if len(sm) else len(omegas)
+
+
+# Expected range of 9 independent normal samples in units of their standard deviation: a
+# spread of the 9 final omegas near E[range] * se is what the jitter alone would give.
+RANGE9 = 2.970
+
+
 def first_entry(omegas: list, final: float, tol: float = 0.05) -> int:
     """First heel strike at which omega-hat is within tol of final."""
     for i, w in enumerate(omegas):
@@ -58,11 +77,25 @@ def main() -> int:
     ap.add_argument("--duration", type=float, default=60.0)
     ap.add_argument("--strict", action="store_true")
     ap.add_argument("--paper", action="store_true", help="Table II values exactly instead of the defaults")
+    ap.add_argument("--table2-walk", action="store_true",
+                    help="the previous walking set (Table II except Kd 0.2, y_m_hip sym) instead of the defaults")
+    ap.add_argument("--r0", type=float, help="pattern amplitude [-] (default: the sim's)")
+    ap.add_argument("--ym-hip", help="hip offset [rad] or 'sym' (default: the sim's)")
+    ap.add_argument("--ym-knee", type=float, help="knee offset [rad] (default: the sim's)")
+    ap.add_argument("--kd", type=float, help="PD damping [N m s/rad] (default: the sim's)")
     ap.add_argument("--out", type=Path, default=ROOT / "figures" / "sim" / "targets.json")
     a = ap.parse_args()
     if a.model is not None:
         SOURCE.clear()
         SOURCE["model"] = a.model
+    # the preset and explicit parameter values apply to every walk below (targets, benchmark, map, seeds)
+    if a.paper or a.table2_walk:
+        SOURCE["paper" if a.paper else "table2_walk"] = True
+    for key, v in (("r0", a.r0), ("y_m_knee", a.ym_knee), ("kd", a.kd)):
+        if v is not None:
+            SOURCE[key] = v
+    if a.ym_hip is not None:
+        SOURCE["y_m_hip"] = a.ym_hip if a.ym_hip == "sym" else float(a.ym_hip)
 
     rows = []
     print("omega* = mean omega-hat over the last %d steps; jitter = its std; to5%% = last step outside "
@@ -71,7 +104,7 @@ def main() -> int:
           "jitter", "to5%", "in5%", "T_step", "v_m/s", "slip_mm", "CoT", "RTx"))
     for w0 in (4.19, 4.78, 10.0):
         for K in (0.2, 0.5, 0.8):
-            s = sim.Sim(**SOURCE, log=False, omega0=w0, K=K, paper=a.paper)
+            s = sim.Sim(**SOURCE, log=False, omega0=w0, K=K)
             s.run(a.duration)
             m = s.summary()
             om = m["omega_per_step"]
@@ -81,6 +114,8 @@ def main() -> int:
                  "pct_vs_pendulum": 100.0 * (final - PENDULUM) / PENDULUM,
                  "steps_to_5pct": steps_to_within(om, final), "first_in_5pct": first_entry(om, final),
                  "jitter_pct": 100.0 * float(np.std(om[-FINAL_STEPS:]) / final), "steps": m["steps"],
+                 "se_pct": 100.0 * batch_se(om) / final if len(om) >= FINAL_STEPS else float("nan"),
+                 "steps_to_5pct_smoothed": steps_to_within_smoothed(om, final),
                  "step_time_s": m["step_time_mean_s"], "step_length_m": m["step_length_mean_m"],
                  "speed_mps": m["speed_mps"], "slip_max_mm": 1000.0 * max(m["slip_per_step_m"][-20:] or [float("nan")]),
                  "touchdown_shift_max_mm": 1000.0 * max(m["touchdown_shift_per_step_m"][-20:] or [float("nan")]),
@@ -120,6 +155,15 @@ def main() -> int:
     print()
     for name, ok, detail in targets:
         print("%-4s %-40s %s" % ("PASS" if ok else "FAIL", name, detail))
+    # Beside the targets (not instead): how much of the spread and of the convergence count
+    # the step-to-step jitter explains.
+    se = np.array([r["se_pct"] for r in rows])
+    noise = RANGE9 * float(np.sqrt(np.mean(se ** 2)))
+    print("\njitter: standard error of each final omega (batch means) %.2f-%.2f %%; 9 runs sharing one fixed "
+          "point would spread %.2f %% on average from it alone (measured %.2f %%)"
+          % (np.nanmin(se), np.nanmax(se), noise, 100 * spread))
+    print("convergence of the centred 5-step mean of omega-hat: last exit from +-5 %%: %s" % ", ".join(
+        "K %.1f: %s" % (k, [r["steps_to_5pct_smoothed"] for r in rows if r["K"] == k]) for k in (0.2, 0.5, 0.8)))
     # Why convergence takes the steps it takes: the slope g' = d(pi/T)/d(omega) of the
     # step-time map at the fixed point, from two fixed-omega walks (adaptation off).
     # Near it e_{n+1} = (1 - K (1 - g')) e_n (PAPER.md 1.7), so 5 % of the initial error
@@ -160,7 +204,10 @@ def main() -> int:
                                  "benchmark_realtime_wall_cpu": bench,
                                  "map_slope_g": gp, "map_points": meas, "predicted_steps_to_5pct": pred,
                                  "seed_runs": seeds,
-                                 "paper_values": a.paper, "duration_s": a.duration}, indent=1) + "\n")
+                                 "spread_from_jitter_pct": noise,
+                                 "params": {k: v for k, v in SOURCE.items() if k not in ("demo", "model")},
+                                 "paper_values": a.paper, "table2_walk": a.table2_walk,
+                                 "duration_s": a.duration}, indent=1) + "\n")
     return 1 if a.strict and not all(o for _, o, _ in targets) else 0
 
 

@@ -15,7 +15,22 @@ estimate, so the adapted frequency it lands on is a result, not a fit.
 set, to show how the fixed point depends on it (informational), with the phase at which
 the swing foot would land under perfect tracking (kin_touchdown_rad; pi is the fixed point).
 
-Writes figures/sim/param_search.csv (and param_search_wide.csv) and prints tables.
+--principled chooses the pattern (r0, y_m_knee, y_m_hip; PD of the chosen set) by two
+criteria that never look at a walking result's frequency:
+  kinematic: under perfect tracking the swing foot lands exactly at stance phase pi (the
+    condition under which the phase reset is a no-op, PAPER.md 1.7), computed from the
+    learned limit cycle and the leg geometry alone; solved for each one of r0, y_m_knee,
+    y_m_hip with the others at the chosen set (y_m_hip symmetric); the set used is the
+    one whose pattern stays inside the knee joint limit and keeps Table II's r0 and y_m_knee;
+  energy: the lowest mean cost of transport over the 9 runs among the patterns of a grid
+    that walk ('energy'), and among those whose 9 runs also share one fixed point (range of
+    the final omegas < 1 %, the issue's "must not depend on K or omega0": 'energy_unique').
+It also measures the slope g' of the step-time map of every walking grid pattern (two
+fixed-omega walks at omega* +- 1 rad/s) against its kinematic touchdown phase
+(restoring_vs_touchdown.png): 1 - g' is the adaptation's restoring rate per unit K.
+
+Writes figures/sim/param_search.csv (and param_search_wide.csv, param_search_principled.csv,
+principled_sets.json) and prints tables.
 Needs the cpg package with cpg.sim (pip install ./python).
 """
 from __future__ import annotations
@@ -35,14 +50,20 @@ SOURCE = {"demo": DEMO}  # or {"model": path} with --model
 TABLE2 = {"kd": 0.05, "kp_scale": 1.0, "y_m_hip": 0.0, "r0": 0.7, "y_m_knee": 0.35}
 
 
-def kinematic_touchdown_phase(s: "sim.Sim") -> float:
+KNEE_LIMITS = (0.0, 2.6)  # rad, the sim's knee joint limits (biped.hpp): no hyperextension
+
+
+def kinematic_touchdown_phase(s: "sim.Sim", n: int = 4000) -> float:
     """Phase of the stance leg at which the swing foot would touch the ground if the
-    joints tracked the pattern exactly (level torso, stance foot on the ground), in
-    (0, 2 pi); the adaptation's fixed point needs pi. Below pi the foot lands early
-    and only tracking lag (which grows with omega) can delay it to pi."""
+    joints tracked the pattern exactly (level torso, stance foot on the ground, knees
+    stopped by their joint limits), in (0, 2 pi); the adaptation's fixed point needs pi.
+    Below pi the foot lands early and only tracking lag (which grows with omega) can
+    delay it to pi. A pure function of the learned limit cycle and the leg geometry."""
     p = s.summary()["params"]
     lt, ls = p["lengths_m"][1], p["lengths_m"][0] - p["foot_radius_m"]
-    q = s.pattern(2000)
+    q = s.pattern(n)
+    q[:, 1] = np.clip(q[:, 1], *KNEE_LIMITS)
+    q[:, 3] = np.clip(q[:, 3], *KNEE_LIMITS)
     phase = 2.0 * np.pi * np.arange(len(q)) / len(q)
 
     def drop(qh, qk):  # hip height above the foot centre
@@ -53,21 +74,56 @@ def kinematic_touchdown_phase(s: "sim.Sim") -> float:
     if len(up) == 0:
         return float("nan")
     down = np.nonzero((np.arange(len(q)) > up[0]) & (clear <= 0.0))[0]
-    return float(phase[down[0]]) if len(down) else float("nan")
+    if not len(down):
+        return float("nan")
+    i = down[0]  # interpolate the crossing between samples i-1 and i
+    return float(phase[i] - (phase[1] - phase[0]) * clear[i] / (clear[i] - clear[i - 1]))
+
+
+def pattern_knee_min(s: "sim.Sim") -> float:
+    """Smallest knee angle the pattern asks for [rad]; below 0 it asks for hyperextension."""
+    return float(s.pattern(2000)[:, 1].min())
+
+
+def sim_options(params: dict) -> dict:
+    return dict(kd=params["kd"], kp_hip=8.0 * params["kp_scale"], kp_knee=6.0 * params["kp_scale"],
+                y_m_hip=params["y_m_hip"], r0=params["r0"], y_m_knee=params["y_m_knee"])
+
+
+def touchdown_of(params: dict) -> float:
+    return kinematic_touchdown_phase(sim.Sim(**SOURCE, log=False, **sim_options(params)))
+
+
+def solve_touchdown_pi(params: dict, key: str, lo: float, hi: float) -> float:
+    """The value of params[key] in [lo, hi] at which the kinematic touchdown phase is pi
+    (bisection; the phase is monotonic in each of r0, y_m_knee and y_m_hip). NaN if pi is
+    not bracketed."""
+    def f(x):
+        return touchdown_of(dict(params, **{key: x})) - np.pi
+    flo, fhi = f(lo), f(hi)
+    if not (np.isfinite(flo) and np.isfinite(fhi)) or np.sign(flo) == np.sign(fhi):
+        return float("nan")
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        fm = f(mid)
+        if np.sign(fm) == np.sign(flo):
+            lo, flo = mid, fm
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
 
 
 def evaluate(params: dict, duration: float) -> dict:
     """Walk from standing for the 9 target combinations (omega0 4.19 / 4.78 / 10 x
     K 0.2 / 0.5 / 0.8); return the walking measures."""
     out = dict(params)
-    finals, falls, spreads, slips = [], 0, [], []
+    finals, falls, spreads, slips, cots = [], 0, [], [], []
     for w0 in (4.19, 4.78, 10.0):
         for K in (0.2, 0.5, 0.8):
-            s = sim.Sim(**SOURCE, log=False, omega0=w0, K=K, kd=params["kd"],
-                        kp_hip=8.0 * params["kp_scale"], kp_knee=6.0 * params["kp_scale"],
-                        y_m_hip=params["y_m_hip"], r0=params["r0"], y_m_knee=params["y_m_knee"])
+            s = sim.Sim(**SOURCE, log=False, omega0=w0, K=K, **sim_options(params))
             if w0 == 4.78 and K == 0.5:
                 out["kin_touchdown_rad"] = round(kinematic_touchdown_phase(s), 3)
+                out["knee_min_rad"] = round(pattern_knee_min(s), 3)
             s.run(duration)
             m = s.summary()
             om = np.array(m["omega_per_step"][-10:])
@@ -76,6 +132,8 @@ def evaluate(params: dict, duration: float) -> dict:
             slips.append(max(m["slip_per_step_m"][-10:]) if m["slip_per_step_m"] else float("inf"))
             if not m["fell"] and len(om):
                 finals.append(float(om.mean()))
+            if not m["fell"] and m["cost_of_transport"] is not None:
+                cots.append(m["cost_of_transport"])
             if w0 == 4.78 and K == 0.5:
                 out["first_fall_s"] = m["fall_time_s"] if m["fell"] else ""
                 out["speed_mps"] = round(m["speed_mps"], 3)
@@ -89,6 +147,7 @@ def evaluate(params: dict, duration: float) -> dict:
     out["omega_range_pct"] = round(100 * float(np.ptp(finals) / np.mean(finals)), 2) if finals else ""
     out["omega_min"] = round(min(finals), 3) if finals else ""
     out["omega_max"] = round(max(finals), 3) if finals else ""
+    out["cot_mean"] = round(float(np.mean(cots)), 4) if len(cots) == 9 else ""
     out["changed"] = sum(1 for k in ("kd", "kp_scale", "y_m_hip") if params[k] != TABLE2[k])
     return out
 
@@ -128,12 +187,114 @@ def plot_wide(rows: list, path: Path) -> None:
     plt.close(fig)
 
 
+def map_slope(params: dict, omega_star: float) -> float:
+    """g' = d(pi/T)/d(omega) from two fixed-omega walks (adaptation off) at omega* +- 1 rad/s."""
+    meas = []
+    for w in (omega_star - 1.0, omega_star + 1.0):
+        s = sim.Sim(**SOURCE, log=False, omega0=w, adapt=False, **sim_options(params))
+        s.run(30.0)
+        m = s.summary()
+        if m["fell"] or len(m["step_times_s"]) < 40:
+            return float("nan")
+        meas.append(np.pi / float(np.mean(m["step_times_s"][-40:])))
+    return (meas[1] - meas[0]) / 2.0
+
+
+def plot_restoring(rows: list, path: Path) -> None:
+    """1 - g' (restoring rate per unit K) against the kinematic touchdown deficit."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for r in rows:
+        if not r["walks"] or not np.isfinite(r.get("g_slope", float("nan"))):
+            continue
+        c = "C0" if r["omega_range_pct"] < 1.0 else ("C1" if r["omega_range_pct"] < 5.0 else "C3")
+        ax.plot(np.pi - r["kin_touchdown_rad"], 1.0 - r["g_slope"], "o", color=c)
+        ax.annotate("%.1f" % r["omega_star"], (np.pi - r["kin_touchdown_rad"], 1.0 - r["g_slope"]),
+                    fontsize=6, xytext=(3, 3), textcoords="offset points")
+    ax.axhline(1.0 - (1.0 - 0.05 ** (1.0 / 15.0)) / 0.5, color="k", ls=":", lw=1)
+    ax.text(ax.get_xlim()[0], 1.0 - (1.0 - 0.05 ** (1.0 / 15.0)) / 0.5,
+            " needed for 5 % in 15 steps at K = 0.5", fontsize=7, va="bottom")
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("pi - kinematic touchdown phase [rad] (0: the pattern lands at pi by itself)")
+    ax.set_ylabel("1 - g' (restoring rate of eq 19 per unit K)")
+    ax.set_title("Walking patterns of the grid (labels: adapted omega [rad/s]; colour: spread of the 9 runs "
+                 "blue < 1 %, orange < 5 %, red >= 5 %)", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def principled(chosen: dict, duration: float, out: Path, cols: list) -> None:
+    """The two principled choices of the pattern; see the module docstring."""
+    import json
+    base = {k: chosen[k] for k in ("kd", "kp_scale", "y_m_hip", "r0", "y_m_knee")}
+    print("\nStage 3: principled choices of the pattern (PD of the chosen set: kd %g, Kp x%g)"
+          % (base["kd"], base["kp_scale"]))
+    print("kinematic touchdown phase of the chosen set: %.3f rad (pi = 3.142)" % touchdown_of(base))
+    kin = []
+    for key, lo, hi in (("y_m_hip", -0.1, 0.3), ("y_m_knee", 0.1, 0.5), ("r0", 0.5, 1.2)):
+        v = solve_touchdown_pi(base, key, lo, hi)
+        if not np.isfinite(v):
+            print("  %s: touchdown at pi not reached in [%g, %g]" % (key, lo, hi))
+            continue
+        p = dict(base, **{key: round(v, 4)})
+        r = evaluate(p, duration)
+        r["family"] = "kinematic: solve " + key
+        kin.append(r)
+    print("kinematic consistency (swing foot lands at pi under perfect tracking):")
+    show = ["family", "r0", "y_m_knee", "y_m_hip", "kin_touchdown_rad", "knee_min_rad", "walks", "falls_of_9",
+            "omega_star", "omega_range_pct", "cot_mean"]
+    table(kin, show)
+    feasible = [r for r in kin if r["knee_min_rad"] >= 0.0 and r["r0"] == TABLE2["r0"]
+                and r["y_m_knee"] == TABLE2["y_m_knee"]]
+    grid = []
+    for r0, ymk, ymh in itertools.product((0.5, 0.6, 0.7, 0.8), (0.25, 0.3, 0.35, 0.4), (0.04, 0.08, 0.12, 0.16)):
+        r = evaluate(dict(base, r0=r0, y_m_knee=ymk, y_m_hip=ymh), duration)
+        r["family"] = "grid"
+        r["g_slope"] = round(map_slope(r, r["omega_star"]), 3) if r["walks"] else float("nan")
+        grid.append(r)
+    walking = [r for r in grid if r["walks"] and r["cot_mean"] != ""]
+    energy = min(walking, key=lambda r: r["cot_mean"]) if walking else None
+    unique = [r for r in walking if r["omega_range_pct"] < 1.0]
+    energy_u = min(unique, key=lambda r: r["cot_mean"]) if unique else None
+    print("\nenergy: grid r0 {0.5 .. 0.8} x y_m_knee {0.25 .. 0.4} x y_m_hip {0.04 .. 0.16}, "
+          "%d of %d walk, %d of them with the 9 final omegas within 1 %%; lowest mean cost of transport:"
+          % (len(walking), len(grid), len(unique)))
+    table(sorted(walking, key=lambda r: r["cot_mean"])[:8],
+          ["r0", "y_m_knee", "y_m_hip", "kin_touchdown_rad", "knee_min_rad", "omega_star", "omega_range_pct",
+           "g_slope", "cot_mean"])
+    allc = cols + [c for c in ("knee_min_rad", "cot_mean", "family", "g_slope") if c not in cols]
+    with open(out / "param_search_principled.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=allc, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(kin + grid)
+    plot_restoring(grid, out / "restoring_vs_touchdown.png")
+    sets = {}
+    if feasible:
+        k = feasible[0]
+        sets["kinematic"] = {c: k[c] for c in ("r0", "y_m_knee", "y_m_hip", "kd", "kp_scale")}
+    if energy is not None:
+        sets["energy"] = {c: energy[c] for c in ("r0", "y_m_knee", "y_m_hip", "kd", "kp_scale")}
+    if energy_u is not None:
+        sets["energy_unique"] = {c: energy_u[c] for c in ("r0", "y_m_knee", "y_m_hip", "kd", "kp_scale")}
+    (out / "principled_sets.json").write_text(json.dumps(sets, indent=1) + "\n")
+    for name, p in sets.items():
+        print("%s set: r0 %s, y_m_knee %s, y_m_hip %s, kd %s -> check with\n  python3 scripts/check_targets.py "
+              "--r0 %s --ym-knee %s --ym-hip %s --kd %s" % (name, p["r0"], p["y_m_knee"], p["y_m_hip"], p["kd"],
+                                                          p["r0"], p["y_m_knee"], p["y_m_hip"], p["kd"]))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--model", type=Path, default=None,
                     help="learned .cpgmodel (default: the sim learns from the bundled demo CSV)")
     ap.add_argument("--duration", type=float, default=30.0, help="walk per run [s]")
     ap.add_argument("--wide", action="store_true", help="also vary r0 and y_m_knee")
+    ap.add_argument("--principled", action="store_true",
+                    help="also choose the pattern by kinematic consistency and by energy")
     ap.add_argument("--out", type=Path, default=ROOT / "figures" / "sim")
     a = ap.parse_args()
     if a.model is not None:
@@ -180,6 +341,8 @@ def main() -> None:
         plot_wide(wide, a.out / "fixed_point_vs_touchdown.png")
         print("kin_touchdown_rad: stance-leg phase at which the swing foot lands under perfect tracking;\n"
               "the fixed point needs pi = 3.142, so a pattern that lands early needs lag, i.e. a high omega")
+    if a.principled:
+        principled(best, a.duration, a.out, cols)
 
 
 if __name__ == "__main__":

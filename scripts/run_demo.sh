@@ -3,8 +3,9 @@
 # from the bundled human demonstration, walk the Box2D biped from standing with
 # frequency adaptation, print the summary, write the figures and the GIF, and
 # measure the targets.
-#   bash scripts/run_demo.sh            # ~1 min on 2 cores
-# Outputs: figures/sim/*.png, walker.gif, summary.json, targets.json, param_search.* (committed),
+#   bash scripts/run_demo.sh            # ~3 min on 2 cores
+# Outputs: figures/sim/*.png, walker.gif, summary.json, targets*.json, param_search*.*,
+#          principled_sets.json (committed),
 #          build/demo/model.cpgmodel, walk.csv, walk_summary.json (not committed).
 # CPG_PIP_TARGET=DIR installs the package into DIR (PYTHONPATH) instead of the
 # current Python environment.
@@ -48,5 +49,12 @@ $PY scripts/sim_figures.py --model "$MODEL"
 echo "== targets (9 walks of 60 s)"
 $PY scripts/check_targets.py --model "$MODEL"
 
-echo "== parameter search (figures/sim/param_search.*, fixed_point_vs_touchdown.png)"
-$PY scripts/param_search.py --wide --model "$MODEL" | tee figures/sim/param_search.txt | tail -22
+echo "== parameter search (figures/sim/param_search*.*, fixed_point_vs_touchdown.png, restoring_vs_touchdown.png)"
+$PY scripts/param_search.py --wide --principled --model "$MODEL" | tee figures/sim/param_search.txt | tail -28
+
+echo "== targets of the other sets (figures/sim/targets_*.json)"
+$PY scripts/check_targets.py --model "$MODEL" --table2-walk --out figures/sim/targets_table2_walk.json | tail -9
+KIN=$($PY -c 'import json; p = json.load(open("figures/sim/principled_sets.json"))["kinematic"]
+print("--r0 %s --ym-knee %s --ym-hip %s --kd %s" % (p["r0"], p["y_m_knee"], p["y_m_hip"], p["kd"]))')
+echo "kinematic set: $KIN"
+$PY scripts/check_targets.py --model "$MODEL" $KIN --out figures/sim/targets_kinematic.json | tail -9
