@@ -19,6 +19,7 @@
  *             -x for x < 0); asin by bisection of the Q24 sine (30 steps);
  *             max error 1 LSB. Used only at init (kernel window).
  * tests/c/test_scalar.c checks each bound against libm. */
+#define CPG_SCALAR_WRAP_IMPL /* the float build's cpg_wrap_2pi_general is defined here */
 #include "cpg/scalar.h"
 
 #if defined(CPG_FIXED_POINT)
@@ -373,6 +374,4 @@ float cpg_fixed_to_float(cpg_scalar a)
     return f;
 }
 
-#else
-typedef int cpg_scalar_c_not_empty; /* ISO C forbids an empty translation unit */
 #endif

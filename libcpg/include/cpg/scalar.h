@@ -407,11 +407,18 @@ static inline cpg_scalar cpg_mac(cpg_scalar a, cpg_scalar b, cpg_scalar c)
     return cpg_add(cpg_mul(a, b), c);
 }
 #if !defined(CPG_FIXED_POINT)
+/// Wrap an angle into [0, 2pi), the general case (in src/scalar.c) [rad].
+CPG_API cpg_scalar cpg_wrap_2pi_general(cpg_scalar x);
 /// Wrap an angle into [0, 2pi) [rad]. Bounded: one division, no loop.
 static inline cpg_scalar cpg_wrap_2pi(cpg_scalar x)
 {
     if (x >= CPG_S(0.0) && x < CPG_TWO_PI)
         return x; /* what the general path returns here (checked for every float) */
+    return cpg_wrap_2pi_general(x); /* out of line: one copy in the library */
+}
+#if defined(CPG_SCALAR_WRAP_IMPL)
+cpg_scalar cpg_wrap_2pi_general(cpg_scalar x)
+{
     if (!(x > CPG_S(-65536.0) && x < CPG_S(65536.0)))
     {
         /* large |x|: fmodf is exact and avoids the int overflow of floorf's cast */
@@ -427,6 +434,7 @@ static inline cpg_scalar cpg_wrap_2pi(cpg_scalar x)
         y = cpg_sub(y, CPG_TWO_PI);
     return y;
 }
+#endif
 #endif
 #endif /* CPG_CFFI_CDEF */
 
