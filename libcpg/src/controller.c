@@ -53,6 +53,21 @@ cpg_controller_def cpg_controller_default_def(void)
     return d;
 }
 
+/* cpg_dmp_step through the kernel basis (the same result; the controller
+ * uses the basis path only, see cpg_controller_init). */
+static cpg_status controller_dmp_step(cpg_dmp *dmp, const cpg_lwr *lwr, const cpg_osc *osc,
+                                      cpg_scalar dt)
+{
+    cpg_lwr_basis basis;
+    cpg_scalar f;
+    cpg_status s = cpg_lwr_basis_eval(lwr, osc->phi, &basis);
+    if (s == CPG_OK)
+        s = cpg_lwr_predict_basis(lwr, &basis, osc->r, &f);
+    if (s == CPG_OK)
+        s = cpg_dmp_step_f(dmp, osc, f, dt);
+    return s;
+}
+
 /* Run the DMP of one joint type over whole periods on a fixed phase grid and
  * record (y, z) at phase 0 and pi. The limit cycle does not depend on omega.
  * Results go to cy/cz only on success. */
@@ -89,12 +104,12 @@ static cpg_status controller_find_cycle(const cpg_controller *ctl, int type, con
             cpg_mul(cpg_from_int(i % CYCLE_STEPS + 1), CPG_TWO_PI), cpg_from_int(CYCLE_STEPS));
         osc.phi = cpg_div(cpg_mul(cpg_from_int(i % CYCLE_STEPS), CPG_TWO_PI),
                           cpg_from_int(CYCLE_STEPS));
-        s = cpg_dmp_step(&dmp, &osc, cpg_sub(phi_next, osc.phi));
+        s = controller_dmp_step(&dmp, lwr, &osc, cpg_sub(phi_next, osc.phi));
         (void)dphi;
 #else
         /* exact phase on the grid, so period ends land on phase 0 */
         osc.phi = cpg_mul(cpg_from_int(i % CYCLE_STEPS), dphi);
-        s = cpg_dmp_step(&dmp, &osc, dphi);
+        s = controller_dmp_step(&dmp, lwr, &osc, dphi);
 #endif
     }
     if (s == CPG_OK)
@@ -169,6 +184,9 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
         s = (t == CPG_TYPE_HIP)
                 ? cpg_lwr_init(&c.lwr[t], &def->lwr, storage, per)
                 : cpg_lwr_init_shared(&c.lwr[t], &def->lwr, storage + per, per_shared, &c.lwr[0]);
+        /* the tick evaluates kernels through cpg_lwr_basis only */
+        if (s == CPG_OK && 2 * c.lwr[t].n_half + 1 > CPG_LWR_MAX_WINDOW)
+            s = CPG_ERR_ARG;
         if (s == CPG_OK && def->weights[t] != NULL)
             s = cpg_lwr_set_weights(&c.lwr[t], def->weights[t], n_w);
         if (s == CPG_OK)
@@ -322,18 +340,15 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
             const cpg_scalar sign = ctl->def.sign[t];
             const cpg_osc *osc = &ctl->gait.osc[j];
             if (!have_basis || basis.phi_in != osc->phi)
-                have_basis = cpg_lwr_basis_eval(&ctl->lwr[t], osc->phi, &basis) == CPG_OK;
-            if (have_basis)
             {
-                cpg_scalar f;
+                s = cpg_lwr_basis_eval(&ctl->lwr[t], osc->phi, &basis);
+                have_basis = s == CPG_OK;
+            }
+            cpg_scalar f = CPG_S(0.0);
+            if (s == CPG_OK)
                 s = cpg_lwr_predict_basis(&ctl->lwr[t], &basis, osc->r, &f);
-                if (s == CPG_OK)
-                    s = cpg_dmp_step_f(&ctl->dmp[j], osc, f, dt);
-            }
-            else
-            {
-                s = cpg_dmp_step(&ctl->dmp[j], osc, dt);
-            }
+            if (s == CPG_OK)
+                s = cpg_dmp_step_f(&ctl->dmp[j], osc, f, dt);
             out->q_des[j] = cpg_mul(sign, ctl->dmp[j].y);
             out->qd_des[j] = cpg_mul(sign, ctl->dmp[j].ydot);
             if (s == CPG_OK && ctl->def.learn)
@@ -347,10 +362,8 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
                                   cpg_mul(sign, sensors->qd[j]), ctl->gait.omega_hat, dt,
                                   &f_target);
                 ctl->teach_z[j] = teacher.z;
-                if (s == CPG_OK && have_basis)
+                if (s == CPG_OK)
                     s = cpg_lwr_update_basis(&ctl->lwr[t], &basis, osc->r, f_target);
-                else if (s == CPG_OK)
-                    s = cpg_lwr_update(&ctl->lwr[t], osc->phi, osc->r, f_target);
             }
         }
     }

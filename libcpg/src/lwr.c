@@ -392,8 +392,8 @@ cpg_status cpg_lwr_basis_eval(const cpg_lwr *lwr, cpg_scalar phi, cpg_lwr_basis 
 static bool lwr_basis_matches(const cpg_lwr *lwr, const cpg_lwr_basis *b)
 {
     return b->n_basis == lwr->n_basis && b->n_win == 2 * lwr->n_half + 1 &&
-           b->h == lwr->def.h && b->kernel == (int)lwr->def.kernel && b->k0 >= 0 &&
-           b->k0 < lwr->n_basis;
+           b->h == lwr->def.h && b->kernel == (int)lwr->def.kernel &&
+           (unsigned)b->k0 < (unsigned)lwr->n_basis;
 }
 
 cpg_status cpg_lwr_predict_basis(const cpg_lwr *lwr, const cpg_lwr_basis *basis, cpg_scalar r,

@@ -150,7 +150,11 @@ CPG_API size_t cpg_controller_storage_len(int n_basis, bool learn);
 CPG_API cpg_controller_def cpg_controller_default_def(void);
 /// Initialise: validates the def, carves storage, copies weights, places every
 /// DMP on its limit cycle (a bounded pre-run of 3 periods at 1000 steps each).
-/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE, CPG_ERR_NUMERIC.
+/// The kernels are evaluated once per leg through cpg_lwr_basis, so the kernel
+/// window 2 n_half + 1 must not exceed CPG_LWR_MAX_WINDOW (41; the default
+/// h = 2.5 N gives at most 13 for any N, h = 5.6 N at most 9).
+/// @return CPG_OK, CPG_ERR_ARG (also a window wider than CPG_LWR_MAX_WINDOW),
+///         CPG_ERR_STORAGE, CPG_ERR_NUMERIC.
 CPG_API cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *def,
                                        cpg_scalar *storage, size_t storage_len);
 /// Back to the post-init state (learned weights are kept).
