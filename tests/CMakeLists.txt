@@ -105,6 +105,7 @@ endfunction()
 # through semihosting. no_alloc below checks the target's libcpg.a either way.
 if(_cpg_hosted_tests)
   cpg_add_test_variant(base c/test_base.c)
+  cpg_add_test_variant(scalar c/test_scalar.c)
   cpg_add_test_variant(osc c/test_osc.c)
   cpg_add_test_variant(lwr c/test_lwr.c)
   cpg_add_test_variant(dmp c/test_dmp.c)

@@ -1,0 +1,143 @@
+/* Tests of the scalar functions (scalar.h, src/scalar.c) against libm in
+ * double: the maximum errors documented in scalar.h, and in Q16.16 the
+ * saturation and rounding rules of the arithmetic.
+ * Tolerances: float uses libm directly, good to about one float ulp, so the
+ * bound is 2 ulp of the result (2.4e-7 relative, 2e-7 absolute below 1);
+ * Q16.16 uses the documented bounds (LSB = 2^-16). */
+#include "cpg_test.h"
+
+#include <math.h>
+
+#define LSB (1.0 / 65536.0)
+#if defined(CPG_FIXED_POINT)
+#define TOL_TRIG (1.0 * LSB)     /* sin, cos: <= 1 LSB for |x| <= 8 pi */
+#define TOL_EXP_NEG (1.0 * LSB)  /* exp, x <= 0 */
+#define REL_EXP_POS 4e-6         /* exp, x > 0: relative, plus 1 LSB */
+#define TOL_SQRT (0.5 * LSB)     /* correctly rounded */
+#define TOL_LOG (1.0 * LSB)
+#define TOL_ACOS (2.0 * LSB)
+#else
+#define TOL_TRIG 2e-7
+#define TOL_EXP_NEG 2e-7
+#define REL_EXP_POS 2.4e-7
+#define TOL_SQRT 0.0 /* relative 2.4e-7 below */
+#define TOL_LOG 2e-7
+#define TOL_ACOS 4e-7
+#endif
+
+static double worst;
+
+static int near(double got, double want, double tol)
+{
+    const double e = fabs(got - want);
+    if (e > worst)
+        worst = e;
+    return e <= tol;
+}
+
+static int test_scalar_sin_cos(void)
+{
+    worst = 0.0;
+    for (int i = -20000; i < 20000; ++i)
+    {
+        const cpg_scalar x = S(8.0 * 3.141592653589793 * i / 20000.0 + 1e-4);
+        CPG_ENSURE(near(D(cpg_sin(x)), sin(D(x)), TOL_TRIG));
+        CPG_ENSURE(near(D(cpg_cos(x)), cos(D(x)), TOL_TRIG));
+    }
+    printf("     sin/cos max error %.3g\n", worst);
+    return 0;
+}
+
+static int test_scalar_exp(void)
+{
+    worst = 0.0;
+    for (int i = 0; i <= 24000; ++i) /* [-12, 0]: the kernels' range */
+    {
+        const cpg_scalar x = S(-12.0 * i / 24000.0);
+        CPG_ENSURE(near(D(cpg_exp(x)), exp(D(x)), TOL_EXP_NEG));
+    }
+    printf("     exp x <= 0 max error %.3g\n", worst);
+    for (int i = 1; i <= 10000; ++i) /* (0, 10.3]: relative */
+    {
+        const cpg_scalar x = S(10.3 * i / 10000.0);
+        const double want = exp(D(x));
+        CPG_ENSURE(near(D(cpg_exp(x)), want, REL_EXP_POS * want + TOL_EXP_NEG));
+    }
+#if defined(CPG_FIXED_POINT)
+    CPG_ENSURE(cpg_exp(S(10.5)) == CPG_SCALAR_MAX); /* e^10.5 > 32768 saturates */
+    CPG_ENSURE(cpg_exp(S(-40.0)) == 0);
+#endif
+    return 0;
+}
+
+static int test_scalar_sqrt_log_acos(void)
+{
+    for (int i = 1; i <= 20000; ++i)
+    {
+        const cpg_scalar x = S(30000.0 * pow((double)i / 20000.0, 4.0) + 1e-3);
+        const double want = sqrt(D(x));
+        CPG_ENSURE(near(D(cpg_sqrt(x)), want, TOL_SQRT + 2.4e-7 * want));
+        CPG_ENSURE(near(D(cpg_log(x)), log(D(x)), TOL_LOG + 2.4e-7 * fabs(log(D(x)))));
+    }
+    for (int i = -1000; i <= 1000; ++i)
+    {
+        const cpg_scalar c = S(i / 1000.0);
+        CPG_ENSURE(near(D(cpg_acos(c)), acos(D(c)), TOL_ACOS));
+    }
+    return 0;
+}
+
+#if defined(CPG_FIXED_POINT)
+/* Saturation, never wrapping, and the rounding rules, against references
+ * computed in double where they are exact. */
+static int test_scalar_fixed_arithmetic(void)
+{
+    const cpg_scalar big = S(30000.0);
+    CPG_ENSURE(cpg_add(big, big) == CPG_SCALAR_MAX && cpg_is_saturated(cpg_add(big, big)));
+    CPG_ENSURE(cpg_sub(cpg_neg(big), big) == CPG_SCALAR_MIN);
+    CPG_ENSURE(cpg_mul(big, S(2.0)) == CPG_SCALAR_MAX);
+    CPG_ENSURE(cpg_mul(big, S(-2.0)) == CPG_SCALAR_MIN);
+    CPG_ENSURE(cpg_div(S(1.0), 0) == CPG_SCALAR_MAX && cpg_div(S(-1.0), 0) == CPG_SCALAR_MIN);
+    CPG_ENSURE(cpg_div(big, S(0.5)) == CPG_SCALAR_MAX);
+    CPG_ENSURE(cpg_neg(CPG_SCALAR_MIN) == CPG_SCALAR_MAX); /* symmetric range */
+    CPG_ENSURE(!cpg_is_saturated(S(1.0)));
+    /* mul rounds to nearest, ties up: 1 LSB * 0.5 -> 1 LSB, -1 LSB * 0.5 -> 0 */
+    CPG_ENSURE(cpg_mul(1, S(0.5)) == 1 && cpg_mul(-1, S(0.5)) == 0);
+    /* random operands whose product is exact in double */
+    uint32_t r = 12345u;
+    for (int i = 0; i < 20000; ++i)
+    {
+        r = r * 1664525u + 1013904223u;
+        const int32_t a = (int32_t)(r >> 6) - (1 << 25);
+        r = r * 1664525u + 1013904223u;
+        const int32_t b = (int32_t)(r >> 6) - (1 << 25);
+        const double p = floor((double)a * (double)b / 65536.0 + 0.5);
+        const double want = p > 2147483647.0 ? 2147483647.0 : (p < -2147483647.0 ? -2147483647.0 : p);
+        CPG_ENSURE((double)cpg_mul(a, b) == want);
+        if (b != 0)
+        {
+            /* div is a nearest integer of a 2^16 / b (or the rail) */
+            const cpg_scalar q = cpg_div(a, b);
+            const double exact = (double)a * 65536.0 / (double)b;
+            if (fabs(exact) < 2147483000.0)
+                CPG_ENSURE(fabs((double)q - exact) <= 0.5);
+            else
+                CPG_ENSURE(cpg_is_saturated(q));
+        }
+    }
+    return 0;
+}
+#endif
+
+int main(int argc, char **argv)
+{
+    cpg_test_init(argc, argv);
+    int cpg_failures = 0;
+    CPG_RUN(test_scalar_sin_cos);
+    CPG_RUN(test_scalar_exp);
+    CPG_RUN(test_scalar_sqrt_log_acos);
+#if defined(CPG_FIXED_POINT)
+    CPG_RUN(test_scalar_fixed_arithmetic);
+#endif
+    return cpg_test_finish(cpg_failures);
+}
