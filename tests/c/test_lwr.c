@@ -537,6 +537,81 @@ static int test_lwr_bad_inputs(void)
     return 0;
 }
 
+/* cpg_lwr_basis: evaluating the kernels once and reusing them gives exactly
+ * (bit for bit) cpg_lwr_predict and cpg_lwr_update, in both builds. Reference:
+ * the per-call functions on an identical regressor. */
+static cpg_scalar storage_b[CPG_LWR_STORAGE_LEN(NB, 1)];
+static int test_lwr_basis_same_as_direct(void)
+{
+    cpg_lwr a, b;
+    cpg_lwr_def d = cpg_lwr_default_def();
+    CPG_ENSURE_OK(cpg_lwr_init(&a, &d, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE_OK(cpg_lwr_init(&b, &d, storage_b, sizeof storage_b / sizeof storage_b[0]));
+    for (int i = 0; i < 3000; ++i)
+    {
+        const cpg_scalar phi = S(0.00731 * i), r = S(0.7), t = S(0.4 * sin(0.00731 * i));
+        cpg_lwr_basis basis;
+        cpg_scalar fa, fb;
+        CPG_ENSURE_OK(cpg_lwr_predict(&a, phi, r, &fa));
+        CPG_ENSURE_OK(cpg_lwr_basis_eval(&b, phi, &basis));
+        CPG_ENSURE_OK(cpg_lwr_predict_basis(&b, &basis, r, &fb));
+        CPG_ENSURE(memcmp(&fa, &fb, sizeof fa) == 0);
+        CPG_ENSURE_OK(cpg_lwr_update(&a, phi, r, t));
+        CPG_ENSURE_OK(cpg_lwr_update_basis(&b, &basis, r, t));
+    }
+    CPG_ENSURE(memcmp(a.w, b.w, sizeof(cpg_scalar) * 2 * NB) == 0);
+    CPG_ENSURE(memcmp(a.P, b.P, sizeof(cpg_scalar) * 3 * NB) == 0);
+    CPG_ENSURE(a.n_updates == b.n_updates && a.n_updates > 0);
+    /* a basis of other kernels is refused */
+    cpg_lwr_basis basis;
+    CPG_ENSURE_OK(cpg_lwr_basis_eval(&b, S(1.0), &basis));
+    cpg_lwr c;
+    cpg_lwr_def dc = d;
+    dc.h = S(30.0);
+    CPG_ENSURE_OK(cpg_lwr_init(&c, &dc, storage, sizeof storage / sizeof storage[0]));
+    cpg_scalar f;
+    CPG_ENSURE(cpg_lwr_predict_basis(&c, &basis, S(1.0), &f) == CPG_ERR_ARG);
+    /* wide kernels (window > CPG_LWR_MAX_WINDOW) are not held by a basis */
+    cpg_lwr_def dw = d;
+    dw.n_basis = 128;
+    dw.h = S(1.0);
+    CPG_ENSURE_OK(cpg_lwr_init(&c, &dw, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE(2 * c.n_half + 1 > CPG_LWR_MAX_WINDOW);
+    CPG_ENSURE(cpg_lwr_basis_eval(&c, S(1.0), &basis) == CPG_ERR_STORAGE);
+    return 0;
+}
+
+/* cpg_lwr_init_shared: a regressor on another's centre tables needs 5 N (2 N
+ * without learning) elements and predicts as an independent one. */
+static int test_lwr_init_shared(void)
+{
+    cpg_lwr own, shared;
+    cpg_lwr_def d = cpg_lwr_default_def();
+    CPG_ENSURE(CPG_LWR_SHARED_STORAGE_LEN(NB, 1) == 5u * NB);
+    CPG_ENSURE(CPG_LWR_SHARED_STORAGE_LEN(NB, 0) == 2u * NB);
+    CPG_ENSURE_OK(cpg_lwr_init(&own, &d, storage_b, sizeof storage_b / sizeof storage_b[0]));
+    static cpg_scalar st[5 * NB];
+    CPG_ENSURE(cpg_lwr_init_shared(&shared, &d, st, 5 * NB - 1, &own) == CPG_ERR_STORAGE);
+    cpg_lwr_def d2 = d;
+    d2.n_basis = NB + 1;
+    CPG_ENSURE(cpg_lwr_init_shared(&shared, &d2, st, 5 * NB, &own) == CPG_ERR_ARG);
+    CPG_ENSURE_OK(cpg_lwr_init_shared(&shared, &d, st, 5 * NB, &own));
+    CPG_ENSURE(shared.cos_c == own.cos_c && shared.P != NULL);
+    cpg_scalar w[2 * NB];
+    for (int k = 0; k < 2 * NB; ++k)
+        w[k] = S(0.1 * k - 2.0);
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&own, w, 2 * NB));
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&shared, w, 2 * NB));
+    for (int i = 0; i < 100; ++i)
+    {
+        cpg_scalar fa, fb;
+        CPG_ENSURE_OK(cpg_lwr_predict(&own, S(0.063 * i), S(0.9), &fa));
+        CPG_ENSURE_OK(cpg_lwr_predict(&shared, S(0.063 * i), S(0.9), &fb));
+        CPG_ENSURE(memcmp(&fa, &fb, sizeof fa) == 0);
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     cpg_test_init(argc, argv);
@@ -552,5 +627,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_lwr_update_gate);
     CPG_RUN(test_lwr_learn_off);
     CPG_RUN(test_lwr_bad_inputs);
+    CPG_RUN(test_lwr_basis_same_as_direct);
+    CPG_RUN(test_lwr_init_shared);
     return cpg_test_finish(cpg_failures);
 }
