@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The issue's walking targets, measured: 9 walks from standing (omega0 in
 {4.19, 4.78, 10} rad/s x K in {0.2, 0.5, 0.8}), 60 s each, with the sim's
-default parameters (or --paper, --table2-walk, explicit values), plus the sim speed. Prints a table and PASS/FAIL
+default parameters (or --paper, or explicit values), plus the sim speed. Prints a table and PASS/FAIL
 per target; writes figures/sim/targets.json. Exit status 0 even if a target
 fails (it is a measurement, not a test); --strict makes failures exit 1.
 
@@ -77,8 +77,6 @@ def main() -> int:
     ap.add_argument("--duration", type=float, default=60.0)
     ap.add_argument("--strict", action="store_true")
     ap.add_argument("--paper", action="store_true", help="Table II values exactly instead of the defaults")
-    ap.add_argument("--table2-walk", action="store_true",
-                    help="the previous walking set (Table II except Kd 0.2, y_m_hip sym) instead of the defaults")
     ap.add_argument("--r0", type=float, help="pattern amplitude [-] (default: the sim's)")
     ap.add_argument("--ym-hip", help="hip offset [rad] or 'sym' (default: the sim's)")
     ap.add_argument("--ym-knee", type=float, help="knee offset [rad] (default: the sim's)")
@@ -89,8 +87,8 @@ def main() -> int:
         SOURCE.clear()
         SOURCE["model"] = a.model
     # the preset and explicit parameter values apply to every walk below (targets, benchmark, map, seeds)
-    if a.paper or a.table2_walk:
-        SOURCE["paper" if a.paper else "table2_walk"] = True
+    if a.paper:
+        SOURCE["paper"] = True
     for key, v in (("r0", a.r0), ("y_m_knee", a.ym_knee), ("kd", a.kd)):
         if v is not None:
             SOURCE[key] = v
@@ -206,8 +204,7 @@ def main() -> int:
                                  "seed_runs": seeds,
                                  "spread_from_jitter_pct": noise,
                                  "params": {k: v for k, v in SOURCE.items() if k not in ("demo", "model")},
-                                 "paper_values": a.paper, "table2_walk": a.table2_walk,
-                                 "duration_s": a.duration}, indent=1) + "\n")
+                                 "paper_values": a.paper, "duration_s": a.duration}, indent=1) + "\n")
     return 1 if a.strict and not all(o for _, o, _ in targets) else 0
 
 

@@ -22,9 +22,12 @@ criteria that never look at a walking result's frequency:
     learned limit cycle and the leg geometry alone; solved for each one of r0, y_m_knee,
     y_m_hip with the others at the chosen set (y_m_hip symmetric); the set used is the
     one whose pattern stays inside the knee joint limit and keeps Table II's r0 and y_m_knee;
-  energy: the lowest mean cost of transport over the 9 runs among the patterns of a grid
-    that walk ('energy'), and among those whose 9 runs also share one fixed point (range of
-    the final omegas < 1 %, the issue's "must not depend on K or omega0": 'energy_unique').
+  energy: the lowest mean cost of transport over the 9 runs among the walking patterns of
+    a grid of offsets at Table II's amplitude r0 0.7 ('energy'), and among those whose 9 runs
+    also share one fixed point (final omegas within 1 %, the issue's "must not depend on K
+    or omega0": 'energy_unique'). An amplitude scan shows why r0 is held: the cost of
+    transport falls with r0, so a free r0 puts the minimum at the grid's edge
+    ('energy_free_amplitude', informational).
 It also measures the slope g' of the step-time map of every walking grid pattern (two
 fixed-omega walks at omega* +- 1 rad/s) against its kinematic touchdown phase
 (restoring_vs_touchdown.png): 1 - g' is the adaptation's restoring rate per unit K.
@@ -213,14 +216,14 @@ def plot_restoring(rows: list, path: Path) -> None:
         ax.plot(np.pi - r["kin_touchdown_rad"], 1.0 - r["g_slope"], "o", color=c)
         ax.annotate("%.1f" % r["omega_star"], (np.pi - r["kin_touchdown_rad"], 1.0 - r["g_slope"]),
                     fontsize=6, xytext=(3, 3), textcoords="offset points")
-    ax.axhline(1.0 - (1.0 - 0.05 ** (1.0 / 15.0)) / 0.5, color="k", ls=":", lw=1)
-    ax.text(ax.get_xlim()[0], 1.0 - (1.0 - 0.05 ** (1.0 / 15.0)) / 0.5,
-            " needed for 5 % in 15 steps at K = 0.5", fontsize=7, va="bottom")
+    need = (1.0 - 0.05 ** (1.0 / 15.0)) / 0.5  # (1 - K (1 - g'))^15 = 0.05 at K = 0.5
+    ax.axhline(need, color="k", ls=":", lw=1)
+    ax.text(0.0, need, " needed for 5 % in 15 steps at K = 0.5", fontsize=7, va="bottom")
     ax.axvline(0.0, color="k", lw=0.8)
     ax.set_xlabel("pi - kinematic touchdown phase [rad] (0: the pattern lands at pi by itself)")
     ax.set_ylabel("1 - g' (restoring rate of eq 19 per unit K)")
-    ax.set_title("Walking patterns of the grid (labels: adapted omega [rad/s]; colour: spread of the 9 runs "
-                 "blue < 1 %, orange < 5 %, red >= 5 %)", fontsize=8)
+    ax.set_title("Walking patterns of the energy grids; labels: adapted omega [rad/s];\n"
+                 "spread of the 9 final omegas: blue < 1 %, orange < 5 %, red >= 5 %", fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
@@ -250,27 +253,46 @@ def principled(chosen: dict, duration: float, out: Path, cols: list) -> None:
     table(kin, show)
     feasible = [r for r in kin if r["knee_min_rad"] >= 0.0 and r["r0"] == TABLE2["r0"]
                 and r["y_m_knee"] == TABLE2["y_m_knee"]]
+    # energy at the Table II amplitude: the offsets are what a different human and a level
+    # torso change; r0 sets the step amplitude (see the amplitude scan below for why it is kept)
     grid = []
-    for r0, ymk, ymh in itertools.product((0.5, 0.6, 0.7, 0.8), (0.25, 0.3, 0.35, 0.4), (0.04, 0.08, 0.12, 0.16)):
-        r = evaluate(dict(base, r0=r0, y_m_knee=ymk, y_m_hip=ymh), duration)
-        r["family"] = "grid"
-        r["g_slope"] = round(map_slope(r, r["omega_star"]), 3) if r["walks"] else float("nan")
+    for ymk, ymh in itertools.product((0.25, 0.3, 0.35, 0.4, 0.45), np.round(np.arange(0.0, 0.161, 0.02), 2)):
+        r = evaluate(dict(base, r0=TABLE2["r0"], y_m_knee=ymk, y_m_hip=float(ymh)), duration)
+        r["family"] = "energy grid, r0 0.7"
         grid.append(r)
+    # amplitude scan (informational): the least-energy pattern for each r0 on a coarse offset grid
+    scan = []
+    for r0, ymk, ymh in itertools.product((0.3, 0.4, 0.5, 0.6, 0.8), (0.1, 0.2, 0.3, 0.4), (0.02, 0.06, 0.1, 0.14)):
+        r = evaluate(dict(base, r0=r0, y_m_knee=ymk, y_m_hip=ymh), duration)
+        r["family"] = "amplitude scan"
+        scan.append(r)
+    for r in grid + scan:
+        r["g_slope"] = round(map_slope(r, r["omega_star"]), 3) if r["walks"] else float("nan")
+
+    def least(rows, unique_only=False):
+        ok = [r for r in rows if r["walks"] and r["cot_mean"] != "" and (not unique_only or r["omega_range_pct"] < 1.0)]
+        return min(ok, key=lambda r: r["cot_mean"]) if ok else None
+
     walking = [r for r in grid if r["walks"] and r["cot_mean"] != ""]
-    energy = min(walking, key=lambda r: r["cot_mean"]) if walking else None
-    unique = [r for r in walking if r["omega_range_pct"] < 1.0]
-    energy_u = min(unique, key=lambda r: r["cot_mean"]) if unique else None
-    print("\nenergy: grid r0 {0.5 .. 0.8} x y_m_knee {0.25 .. 0.4} x y_m_hip {0.04 .. 0.16}, "
-          "%d of %d walk, %d of them with the 9 final omegas within 1 %%; lowest mean cost of transport:"
-          % (len(walking), len(grid), len(unique)))
-    table(sorted(walking, key=lambda r: r["cot_mean"])[:8],
-          ["r0", "y_m_knee", "y_m_hip", "kin_touchdown_rad", "knee_min_rad", "omega_star", "omega_range_pct",
-           "g_slope", "cot_mean"])
+    energy, energy_u = least(grid), least(grid, True)
+    ecols = ["r0", "y_m_knee", "y_m_hip", "kin_touchdown_rad", "knee_min_rad", "omega_star", "omega_range_pct",
+             "g_slope", "speed_mps", "cot_mean"]
+    print("\nenergy at r0 0.7: grid y_m_knee {0.25 .. 0.45} x y_m_hip {0 .. 0.16}, %d of %d walk; "
+          "lowest mean cost of transport first:" % (len(walking), len(grid)))
+    table(sorted(walking, key=lambda r: r["cot_mean"])[:8], ecols)
+    if energy_u is None:
+        print("no walking pattern at r0 0.7 has its 9 final omegas within 1 %")
+    print("\namplitude scan (informational): least-energy walking pattern per r0 (y_m_knee {0.1 .. 0.4} x "
+          "y_m_hip {0.02 .. 0.14}):")
+    per_r0 = [least([r for r in scan + grid if r["r0"] == r0]) for r0 in (0.3, 0.4, 0.5, 0.6, 0.7, 0.8)]
+    table([r for r in per_r0 if r is not None], ecols)
+    print("the cost of transport falls with the amplitude, so without a fixed r0 its minimum is the grid's edge")
     allc = cols + [c for c in ("knee_min_rad", "cot_mean", "family", "g_slope") if c not in cols]
     with open(out / "param_search_principled.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=allc, extrasaction="ignore")
         w.writeheader()
-        w.writerows(kin + grid)
+        w.writerows(kin + grid + scan)
+    grid = grid + scan
     plot_restoring(grid, out / "restoring_vs_touchdown.png")
     sets = {}
     if feasible:
@@ -280,6 +302,9 @@ def principled(chosen: dict, duration: float, out: Path, cols: list) -> None:
         sets["energy"] = {c: energy[c] for c in ("r0", "y_m_knee", "y_m_hip", "kd", "kp_scale")}
     if energy_u is not None:
         sets["energy_unique"] = {c: energy_u[c] for c in ("r0", "y_m_knee", "y_m_hip", "kd", "kp_scale")}
+    smallest = per_r0[0]
+    if smallest is not None:
+        sets["energy_free_amplitude"] = {c: smallest[c] for c in ("r0", "y_m_knee", "y_m_hip", "kd", "kp_scale")}
     (out / "principled_sets.json").write_text(json.dumps(sets, indent=1) + "\n")
     for name, p in sets.items():
         print("%s set: r0 %s, y_m_knee %s, y_m_hip %s, kd %s -> check with\n  python3 scripts/check_targets.py "

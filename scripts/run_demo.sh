@@ -52,9 +52,10 @@ $PY scripts/check_targets.py --model "$MODEL"
 echo "== parameter search (figures/sim/param_search*.*, fixed_point_vs_touchdown.png, restoring_vs_touchdown.png)"
 $PY scripts/param_search.py --wide --principled --model "$MODEL" | tee figures/sim/param_search.txt | tail -28
 
-echo "== targets of the other sets (figures/sim/targets_*.json)"
-$PY scripts/check_targets.py --model "$MODEL" --table2-walk --out figures/sim/targets_table2_walk.json | tail -9
-KIN=$($PY -c 'import json; p = json.load(open("figures/sim/principled_sets.json"))["kinematic"]
-print("--r0 %s --ym-knee %s --ym-hip %s --kd %s" % (p["r0"], p["y_m_knee"], p["y_m_hip"], p["kd"]))')
-echo "kinematic set: $KIN"
-$PY scripts/check_targets.py --model "$MODEL" $KIN --out figures/sim/targets_kinematic.json | tail -9
+echo "== targets of the principled sets (figures/sim/targets_<set>.json)"
+for SET in kinematic energy energy_unique energy_free_amplitude; do
+  ARGS=$($PY -c 'import json, sys; p = json.load(open("figures/sim/principled_sets.json"))[sys.argv[1]]
+print("--r0 %s --ym-knee %s --ym-hip %s --kd %s" % (p["r0"], p["y_m_knee"], p["y_m_hip"], p["kd"]))' $SET)
+  echo "$SET set: $ARGS"
+  $PY scripts/check_targets.py --model "$MODEL" $ARGS --out figures/sim/targets_$SET.json | tail -13
+done

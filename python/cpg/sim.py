@@ -67,17 +67,12 @@ class Sim:
     """One simulator instance. Keyword options as `sim_box2d --help` (SI units):
     omega0, K, adapt, r0, y_m_hip ('sym' or rad), y_m_knee, kp_hip, kp_knee, kd,
     tau_max, torso ('locked'|'free'), actuation ('motor'|'torque'), seed, ...;
-    paper=True starts from Table II exactly instead of the walking defaults (the energy
-    set of scripts/param_search.py), table2_walk=True from the previous walking set
-    (Table II except Kd 0.2 and y_m_hip 'sym')."""
+    paper=True starts from Table II exactly instead of the walking defaults."""
 
     def __init__(self, demo: Optional[Union[str, Path]] = None, model: Optional[Union[str, Path]] = None,
-                 paper: bool = False, log: bool = True, table2_walk: bool = False, **options: Any) -> None:
-        if paper and table2_walk:
-            raise ValueError("paper and table2_walk are exclusive")
+                 paper: bool = False, log: bool = True, **options: Any) -> None:
         cfg = ffi.new("cpg_sim_config *")
-        cfg[0] = (lib.cpg_sim_paper_config() if paper else
-                  lib.cpg_sim_table2_walk_config() if table2_walk else lib.cpg_sim_default_config())
+        cfg[0] = lib.cpg_sim_paper_config() if paper else lib.cpg_sim_default_config()
         cfg.log = 1 if log else 0
         self._keep: list = []  # cffi strings referenced by cfg
         for key, value in options.items():

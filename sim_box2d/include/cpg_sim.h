@@ -94,16 +94,13 @@ extern "C"
 
     typedef struct cpg_sim cpg_sim;
 
-    /// Defaults: the energy set of scripts/param_search.py --principled (the walking
-    /// pattern of lowest cost of transport): r0 0.5, y_m knee 0.25, y_m hip 0.08 rad,
-    /// Kp 8 / 6, Kd 0.2 (Table II: 0.7, 0.35, 0, 8 / 6, 0.05); omega0 4.78, K 0.5,
+    /// Defaults: the walking set found by scripts/param_search.py: Table II (r0 0.7,
+    /// y_m knee 0.35, Kp 8 / 6) except Kd 0.2 (Table II: 0.05) and a hip offset that
+    /// centres the heel-strike posture (Table II: y_m hip 0); omega0 4.78, K 0.5,
     /// tau_max 3, locked torso, motors, dt 1 ms, iterations 8 / 3, scale 10.
     cpg_sim_config cpg_sim_default_config(void);
-    /// The defaults with the paper's Table II values exactly (r0 0.7, y_m 0 / 0.35, Kd 0.05).
+    /// The defaults with the paper's Table II values exactly (Kd 0.05, y_m hip 0).
     cpg_sim_config cpg_sim_paper_config(void);
-    /// The previous walking set (closest to Table II that walks): Table II except Kd 0.2
-    /// and a hip offset that centres the heel-strike posture.
-    cpg_sim_config cpg_sim_table2_walk_config(void);
     /// Build the robot and the controller (learning from the demo, or reading the model).
     /// @return CPG_SIM_OK or an error; err (may be NULL) receives the message.
     int cpg_sim_create(const cpg_sim_config *cfg, cpg_sim **out, char *err, size_t err_len);

@@ -32,11 +32,10 @@ void usage(FILE *f)
         "  --torso locked|free boom holds the torso pitch (default locked) or not\n"
         "  --tau-max NM        torque limit per joint [N m] (default 3)\n"
         "  --actuation motor|torque  joint motors (default) or equal/opposite body torques\n"
-        "  --paper             Table II exactly (r0 0.7, y_m hip 0, knee 0.35, Kd 0.05)\n"
-        "  --table2-walk       the previous walking set: Table II except Kd 0.2, --ym-hip sym\n"
-        "                      (the defaults are the energy set of scripts/param_search.py)\n"
+        "  --paper             Table II exactly (Kd 0.05, y_m hip 0); the defaults use Kd 0.2 and\n"
+        "                      --ym-hip sym, the walking set of scripts/param_search.py\n"
         "  --r0 R --ym-hip RAD|sym --ym-knee RAD --kp-hip G --kp-knee G --kd G   CPG/PD\n"
-        "                      (defaults 0.5, 0.08, 0.25, 8, 6, 0.2; sym centres the heel-strike "
+        "                      (defaults 0.7, sym, 0.35, 8, 6, 0.2; sym centres the heel-strike "
         "posture)\n"
         "  --startup S --knee-lift RAD --startup-timeout S   start-up move (0.5, 0.4, 0.5)\n"
         "  --refractory S      ignore heel strikes closer than S to the previous (0.1)\n"
@@ -59,12 +58,10 @@ bool num(const char *s, double *out)
 int main(int argc, char **argv)
 {
     cpg_sim_config c = cpg_sim_default_config();
-    // presets first, so later options override their values
+    // --paper first, so later options override its values
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) == "--paper")
             c = cpg_sim_paper_config();
-        else if (std::string(argv[i]) == "--table2-walk")
-            c = cpg_sim_table2_walk_config();
     std::string demo = kDefaultDemo, model, log_path, summary_path;
     double duration = 20.0;
     bool quiet = false;
@@ -206,7 +203,7 @@ int main(int argc, char **argv)
         }
         else if (a == "--quiet")
             quiet = true;
-        else if (a == "--paper" || a == "--table2-walk")
+        else if (a == "--paper")
             continue;
         else
         {

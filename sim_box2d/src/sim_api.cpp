@@ -41,11 +41,10 @@ extern "C"
         c.omega0 = 4.78;
         c.K = 0.5;
         c.adapt = 1;
-        // the energy set of scripts/param_search.py --principled (Table II: 0.7, 0, 0.35)
-        c.r0 = 0.5;
-        c.y_m_hip = 0.08;
-        c.y_m_hip_symmetric = 0;
-        c.y_m_knee = 0.25;
+        c.r0 = 0.7;
+        c.y_m_hip = 0.0;
+        c.y_m_hip_symmetric = 1; // Table II: y_m_hip 0
+        c.y_m_knee = 0.35;
         c.kp_hip = 8.0;
         c.kp_knee = 6.0;
         c.kd = 0.2; // Table II: 0.05 (see cpg_sim_paper_config)
@@ -76,19 +75,9 @@ extern "C"
     cpg_sim_config cpg_sim_paper_config(void)
     {
         cpg_sim_config c = cpg_sim_default_config();
-        c.r0 = 0.7;
-        c.y_m_knee = 0.35;
         c.kd = 0.05;
         c.y_m_hip = 0.0;
         c.y_m_hip_symmetric = 0;
-        return c;
-    }
-
-    cpg_sim_config cpg_sim_table2_walk_config(void)
-    {
-        cpg_sim_config c = cpg_sim_paper_config();
-        c.kd = 0.2;
-        c.y_m_hip_symmetric = 1;
         return c;
     }
 
