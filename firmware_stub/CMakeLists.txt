@@ -24,6 +24,30 @@ set_source_files_properties(mps2/libc_min.c mps2/startup.c PROPERTIES
 
 # per-function stack usage of the library (.su files next to the objects)
 target_compile_options(cpg PRIVATE -fstack-usage)
+# the images are linked at fixed addresses: no position-independent code (which
+# libcpg/CMakeLists.txt turns on for the Python extension) and no GOT loads
+set_target_properties(cpg PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+
+# Optimisation level per libcpg source (no CPU flags here): "file.c=-O3;other.c=-O2",
+# appended after the build type's level. The M4F configuration is MinSizeRel (-Os)
+# with lwr.c, the kernel basis and prediction, at -O3 (scripts/bench_firmware.sh
+# measures the trade-off); -fno-partial-inlining keeps the shared init body whole.
+if(CPG_FIXED_POINT)
+  set(_fw_source_opt_default "")
+else()
+  set(_fw_source_opt_default "lwr.c=-O3 -fno-partial-inlining")
+endif()
+set(CPG_FW_SOURCE_OPT "${_fw_source_opt_default}" CACHE STRING
+  "per-source optimisation of libcpg in the firmware build")
+foreach(_e IN LISTS CPG_FW_SOURCE_OPT)
+  string(FIND "${_e}" "=" _eq)
+  string(SUBSTRING "${_e}" 0 ${_eq} _src)
+  math(EXPR _eq "${_eq} + 1")
+  string(SUBSTRING "${_e}" ${_eq} -1 _opt)
+  separate_arguments(_opt)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/libcpg/src/${_src} TARGET_DIRECTORY cpg
+    PROPERTIES COMPILE_OPTIONS "${_opt}")
+endforeach()
 
 function(cpg_fw_image name n_basis learn)
   add_executable(${name} main.c hal_replay.c mps2/startup.c)

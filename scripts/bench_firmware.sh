@@ -21,8 +21,11 @@ cfg() { # dir build-type extra-args...
   cmake --build "$d" -j2 > "$d.build.log" 2>&1 || { cat "$d.build.log"; exit 1; }
 }
 mkdir -p $B
-cfg $B/m4 Release
-cfg $B/m4-Os MinSizeRel
+# the M4F configuration: -Os (MinSizeRel) with lwr.c at -O3 (CPG_FW_SOURCE_OPT's
+# default, firmware_stub/CMakeLists.txt); m4-O3 and m4-Os are the references
+cfg $B/m4 MinSizeRel
+cfg $B/m4-O3 Release -DCPG_FW_SOURCE_OPT=
+cfg $B/m4-Os MinSizeRel -DCPG_FW_SOURCE_OPT=
 cfg $B/m0 Release -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS"
 
 run() { # machine dir image -> "mean max ram"
@@ -36,7 +39,7 @@ run() { # machine dir image -> "mean max ram"
 verdict() { [ "$1" -le "$2" ] && echo pass || echo FAIL; }
 
 echo "libcpg firmware figures ($(date -u +%Y-%m-%d), qemu-system-arm $(qemu-system-arm --version | head -1 | awk '{print $4}'), $(arm-none-eabi-gcc --version | head -1))"
-echo "M4F: Cortex-M4F float, mps2-an386, -O3 (Release); M0: Cortex-M0 Q16.16, microbit, -O3 (Release)"
+echo "M4F: Cortex-M4F float, mps2-an386, -Os (MinSizeRel) with libcpg/src/lwr.c at -O3; M0: Cortex-M0 Q16.16, microbit, -O3 (Release)"
 echo
 printf "%-34s %10s %10s %10s %8s\n" "instructions per tick (4 joints)" "mean" "max" "target" "verdict"
 for core in M4F M0; do
@@ -59,16 +62,18 @@ for core in M4F M0; do
     done
   done
 done
+echo "  M4F N=25 runtime, other optimisation levels (flash below): -O3 $(run mps2-an386 $B/m4-O3 cpg_fw | awk '{print $1, "mean", $2, "max"}')," \
+  "-Os $(run mps2-an386 $B/m4-Os cpg_fw | awk '{print $1, "mean", $2, "max"}')"
 echo
 echo "memory (bytes)"
-for t in m4 m4-Os m0; do
+for t in m4 m4-O3 m4-Os m0; do
   lib=$(python3 firmware_stub/tools/mapsize.py $B/$t/firmware_stub/cpg_fw.map)
   libfl=$(echo "$lib" | awk '{print $12}')
   libram=$(echo "$lib" | awk '{print $14}')
   read -r text data bss <<<"$(arm-none-eabi-size $B/$t/firmware_stub/cpg_fw.elf | tail -1 | awk '{print $1, $2, $3}')"
   replay=$(arm-none-eabi-nm -S $B/$t/firmware_stub/cpg_fw.elf \
     | python3 -c 'import sys; print(sum(int(l.split()[1], 16) for l in sys.stdin if "fw_replay_" in l))')
-  v=""; [ $t = m4 ] || [ $t = m4-Os ] && v="target 8192: $(verdict "$libfl" 8192)"
+  v=""; [ $t != m0 ] && v="target 8192: $(verdict "$libfl" 8192)"
   echo "  $t: libcpg in the image: flash $libfl, static RAM $libram ($v)"
   echo "  $t: whole replay image: flash (text+data) $((text + data)) of which replay data $replay, static RAM (data+bss) $((data + bss))"
 done

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Firmware checks (called by scripts/test_all.sh):
 #  1. cross-builds the Cortex-M4F float image (mps2-an386) and the Cortex-M0
-#     Q16.16 image (microbit, stand-in for M0+), both -O3, with
-#     cmake/arm-none-eabi.cmake;
+#     Q16.16 image (microbit, stand-in for M0+) with cmake/arm-none-eabi.cmake:
+#     M4F -Os with lwr.c at -O3 (the measured configuration), M0 -O3;
 #  2. runs the replay images (N = 25, runtime and on-line learning) under
 #     qemu-system-arm and compares their torques with the same firmware loop
 #     built for the host (FW_HOST): Q16.16 bit for bit; float within 1e-4 N m
@@ -46,7 +46,7 @@ done
 
 echo "== firmware: cross builds (Cortex-M4F float, Cortex-M0 Q16.16)"
 cmake -S . -B $B/m4 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
-  -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null 2>&1
+  -DCMAKE_BUILD_TYPE=MinSizeRel -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null 2>&1
 cmake -S . -B $B/m0 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
   -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON \
   -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS" >/dev/null 2>&1

@@ -227,14 +227,19 @@ void cpg_controller_reset(cpg_controller *ctl)
 static cpg_status controller_check_sensors(const cpg_controller *ctl, const cpg_sensors *in,
                                            cpg_scalar dt)
 {
-    if (!cpg_isfinite(dt) || !cpg_all_finite(in->q, CPG_JOINT_COUNT) ||
-        !cpg_all_finite(in->qd, CPG_JOINT_COUNT))
+    /* one pass; a non-finite value wins over an out-of-range one */
+    if (!cpg_isfinite(dt))
         return CPG_ERR_NUMERIC;
-    if (dt <= CPG_S(0.0) || dt > ctl->def.dt_max)
-        return CPG_ERR_ARG;
+    bool over = false;
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        if (!cpg_isfinite(in->q[j]) || !cpg_isfinite(in->qd[j]))
+            return CPG_ERR_NUMERIC;
         if (cpg_abs(in->q[j]) > ctl->def.q_limit)
-            return CPG_ERR_ARG;
+            over = true;
+    }
+    if (dt <= CPG_S(0.0) || dt > ctl->def.dt_max || over)
+        return CPG_ERR_ARG;
     return CPG_OK;
 }
 
@@ -294,14 +299,22 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
                                cpg_output *out)
 {
     CPG_CHECK(ctl != NULL && sensors != NULL && out != NULL, CPG_ERR_ARG);
-    memset(out, 0, sizeof *out);
+    /* every field of *out is written once on the way through, or zeroed on an
+     * error path (no memset of the whole struct on every tick) */
     out->heel_strike = CPG_LEG_NONE;
     out->mode = ctl->mode;
-    if (ctl->mode == CPG_MODE_FAULT)
-        return CPG_ERR_STATE;
-    cpg_status s = controller_check_sensors(ctl, sensors, dt);
+    cpg_status s = ctl->mode == CPG_MODE_FAULT ? CPG_ERR_STATE
+                                                : controller_check_sensors(ctl, sensors, dt);
     if (s != CPG_OK)
+    {
+        memset(out, 0, sizeof *out);
+        out->heel_strike = CPG_LEG_NONE;
+        out->mode = ctl->mode;
         return s;
+    }
+    out->t_step = CPG_S(0.0);
+    out->phi_before = CPG_S(0.0);
+    int n_des = 0; /* joints whose q_des/qd_des this tick has written */
     if (!ctl->started)
     {
         for (int j = 0; j < CPG_JOINT_COUNT; ++j)
@@ -309,6 +322,8 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
         ctl->started = true;
     }
 
+    if (ctl->mode == CPG_MODE_STARTUP)
+        n_des = CPG_JOINT_COUNT; /* controller_startup writes them all */
     if (ctl->mode == CPG_MODE_STARTUP && controller_startup(ctl, sensors, out))
     {
         cpg_gait_event ev;
@@ -351,6 +366,8 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
                 s = cpg_dmp_step_f(&ctl->dmp[j], osc, f, dt);
             out->q_des[j] = cpg_mul(sign, ctl->dmp[j].y);
             out->qd_des[j] = cpg_mul(sign, ctl->dmp[j].ydot);
+            if (j >= n_des)
+                n_des = j + 1;
             if (s == CPG_OK && ctl->def.learn)
             {
                 /* kinesthetic teaching: the measured motion is the demonstration */
@@ -374,7 +391,18 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
     {
         /* inputs were valid, so the internal state went bad: safe stop */
         ctl->mode = CPG_MODE_FAULT;
-        memset(out->torque, 0, sizeof out->torque);
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        {
+            out->torque[j] = CPG_S(0.0);
+            out->phi[j] = CPG_S(0.0);
+            if (j >= n_des)
+            {
+                out->q_des[j] = CPG_S(0.0);
+                out->qd_des[j] = CPG_S(0.0);
+            }
+        }
+        out->omega_hat = CPG_S(0.0);
+        out->steps = 0;
         out->mode = ctl->mode;
         return CPG_ERR_NUMERIC;
     }

@@ -115,62 +115,63 @@ static cpg_status lwr_check_def(const cpg_lwr_def *def)
     return CPG_OK;
 }
 
-/* Everything but the storage layout. */
-static void lwr_setup(cpg_lwr *lwr, const cpg_lwr_def *def)
+/* Both inits (NULL pointers checked by the caller): own centre tables when
+ * centres is NULL, else centres' tables. One body, so the window set-up (log,
+ * acos) is compiled once. */
+static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
+                                  size_t storage_len, const cpg_lwr *centres)
 {
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    const cpg_status st = lwr_check_def(def);
+    if (st != CPG_OK)
+        return st;
+    const int n = def->n_basis;
+    if (centres != NULL && (centres->n_basis != n || centres->cos_c == NULL || centres->sin_c == NULL))
+        return CPG_ERR_ARG;
+    const size_t need = centres != NULL ? CPG_LWR_SHARED_STORAGE_LEN(n, def->learn)
+                                        : CPG_LWR_STORAGE_LEN(n, def->learn);
+    if (storage_len < need)
+        return CPG_ERR_STORAGE;
+
     lwr->def = *def;
-    lwr->n_basis = def->n_basis;
-    lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(def->n_basis));
+    lwr->n_basis = n;
+    lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(n));
     lwr->n_half = lwr_window_half(def, lwr->dc);
+    lwr->w = storage;
+    if (centres != NULL)
+    {
+        lwr->cos_c = centres->cos_c; /* c_k = 2 pi k / N depends on N only */
+        lwr->sin_c = centres->sin_c;
+        lwr->P = def->learn ? storage + 2 * n : NULL;
+    }
+    else
+    {
+        lwr->cos_c = storage + 2 * n;
+        lwr->sin_c = storage + 3 * n;
+        lwr->P = def->learn ? storage + 4 * n : NULL;
+        for (int k = 0; k < n; ++k)
+        {
+            cpg_scalar c = cpg_mul(cpg_from_int(k), lwr->dc);
+            lwr->cos_c[k] = cpg_cos(c);
+            lwr->sin_c[k] = cpg_sin(c);
+        }
+    }
+    cpg_lwr_reset(lwr);
+    return CPG_OK;
 }
 
 cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
                         size_t storage_len)
 {
     CPG_CHECK(lwr != NULL && def != NULL && storage != NULL, CPG_ERR_ARG);
-    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
-    const cpg_status st = lwr_check_def(def);
-    if (st != CPG_OK)
-        return st;
-    if (storage_len < CPG_LWR_STORAGE_LEN(def->n_basis, def->learn))
-        return CPG_ERR_STORAGE;
-
-    const int n = def->n_basis;
-    lwr_setup(lwr, def);
-    lwr->w = storage;
-    lwr->cos_c = storage + 2 * n;
-    lwr->sin_c = storage + 3 * n;
-    lwr->P = def->learn ? storage + 4 * n : NULL;
-    for (int k = 0; k < n; ++k)
-    {
-        cpg_scalar c = cpg_mul(cpg_from_int(k), lwr->dc);
-        lwr->cos_c[k] = cpg_cos(c);
-        lwr->sin_c[k] = cpg_sin(c);
-    }
-    cpg_lwr_reset(lwr);
-    return CPG_OK;
+    return lwr_init_common(lwr, def, storage, storage_len, NULL);
 }
 
 cpg_status cpg_lwr_init_shared(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
                                size_t storage_len, const cpg_lwr *centres)
 {
     CPG_CHECK(lwr != NULL && def != NULL && storage != NULL && centres != NULL, CPG_ERR_ARG);
-    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
-    const cpg_status st = lwr_check_def(def);
-    if (st != CPG_OK)
-        return st;
-    if (centres->n_basis != def->n_basis || centres->cos_c == NULL || centres->sin_c == NULL)
-        return CPG_ERR_ARG;
-    if (storage_len < CPG_LWR_SHARED_STORAGE_LEN(def->n_basis, def->learn))
-        return CPG_ERR_STORAGE;
-
-    lwr_setup(lwr, def);
-    lwr->w = storage;
-    lwr->cos_c = centres->cos_c; /* c_k = 2 pi k / N depends on N only */
-    lwr->sin_c = centres->sin_c;
-    lwr->P = def->learn ? storage + 2 * def->n_basis : NULL;
-    cpg_lwr_reset(lwr);
-    return CPG_OK;
+    return lwr_init_common(lwr, def, storage, storage_len, centres);
 }
 
 void cpg_lwr_reset(cpg_lwr *lwr)
