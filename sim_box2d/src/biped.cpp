@@ -21,10 +21,14 @@ b2Vec2 down(double angle, double len)
 
 Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
 {
-    if (!(p.scale > 0.0) || !(p.dt > 0.0) || !(p.foot_radius > 0.0) ||
-        !(p.foot_radius < 0.5 * p.l_shank) || p.velocity_iterations < 1 ||
-        p.position_iterations < 0)
-        throw std::invalid_argument("biped: bad parameters");
+    if (!(p.scale > 0.0 && std::isfinite(p.scale)))
+        throw std::invalid_argument("biped: scale must be finite and > 0 units/m");
+    if (!(p.dt > 0.0 && std::isfinite(p.dt)))
+        throw std::invalid_argument("biped: dt must be finite and > 0 s");
+    if (!(p.foot_radius > 0.0 && p.foot_radius < 0.5 * p.l_shank))
+        throw std::invalid_argument("biped: foot_radius must be in (0, l_shank / 2) m");
+    if (p.velocity_iterations < 1 || p.position_iterations < 0)
+        throw std::invalid_argument("biped: iterations must be velocity >= 1, position >= 0");
     const double S = p.scale;
     world_ = std::make_unique<b2World>(b2Vec2(0.0f, static_cast<float>(-p.gravity * S)));
     world_->SetAllowSleeping(false);

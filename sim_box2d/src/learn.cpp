@@ -265,14 +265,12 @@ Model learn_model(const Demo &demo, const std::string &source, int n_basis)
     return m;
 }
 
-Model read_model(const std::string &path)
+namespace
 {
-    std::ifstream in(path);
-    if (!in)
-        throw std::runtime_error("cannot open model '" + path + "'");
+// The lines after the version line, up to 'end'. Throws std::runtime_error.
+Model parse_model_body(std::istream &in)
+{
     std::string line;
-    if (!std::getline(in, line) || (line != "libcpg-model 1" && line != "libcpg-model 1\r"))
-        throw std::runtime_error("model '" + path + "': first line must be 'libcpg-model 1'");
     Model m;
     bool seen_end = false, has_basis = false, has_h = false, has_period = false;
     bool has_joint[2] = {false, false};
@@ -297,7 +295,7 @@ Model read_model(const std::string &path)
         {
             std::string tok;
             if (!(is >> tok))
-                throw std::runtime_error("model: missing value for " + std::string(what));
+                throw std::runtime_error("missing value for " + std::string(what));
             return to_num(tok, what);
         };
         if (key == "end")
@@ -334,14 +332,14 @@ Model read_model(const std::string &path)
             else if (k == "gaussian")
                 m.kernel = CPG_KERNEL_GAUSSIAN;
             else
-                throw std::runtime_error("model: unknown kernel '" + k + "'");
+                throw std::runtime_error("unknown kernel '" + k + "'");
             has_kernel = true;
         }
         else if (key == "n_basis")
         {
             const double v = num("n_basis");
             if (v != std::floor(v) || v < 2 || v > CPG_LWR_MAX_BASIS)
-                throw std::runtime_error("model: bad n_basis");
+                throw std::runtime_error("bad n_basis");
             m.n_basis = static_cast<int>(v);
             has_basis = true;
         }
@@ -353,42 +351,62 @@ Model read_model(const std::string &path)
         else if (key == "joint")
         {
             if (!has_basis)
-                throw std::runtime_error("model: n_basis must come before the joints");
+                throw std::runtime_error("n_basis must come before the joints");
             std::string name, tag;
             is >> name;
             const int type = name == "hip" ? 0 : (name == "knee" ? 1 : -1);
             if (type < 0)
-                throw std::runtime_error("model: unknown joint '" + name + "'");
+                throw std::runtime_error("unknown joint '" + name + "'");
             if (!(is >> tag) || tag != "y_m")
-                throw std::runtime_error("model: joint line needs y_m");
+                throw std::runtime_error("joint line needs y_m");
             m.y_m[static_cast<size_t>(type)] = num("y_m");
             if (!(is >> tag) || tag != "w")
-                throw std::runtime_error("model: joint line needs w");
+                throw std::runtime_error("joint line needs w");
             std::vector<double> w;
             std::string tok;
             while (is >> tok)
                 w.push_back(to_num(tok, "w"));
             if (static_cast<int>(w.size()) != 2 * m.n_basis)
-                throw std::runtime_error("model: joint " + name + " has " +
+                throw std::runtime_error("joint " + name + " has " +
                                          std::to_string(w.size()) + " weights, expected " +
                                          std::to_string(2 * m.n_basis));
             m.w[static_cast<size_t>(type)] = w;
             has_joint[type] = true;
         }
         else
-            throw std::runtime_error("model: unknown key '" + key + "'");
+            throw std::runtime_error("unknown key '" + key + "'");
     }
     if (!seen_end)
-        throw std::runtime_error("model: missing 'end'");
+        throw std::runtime_error("missing 'end'");
     if (!has_basis || !has_h || !has_period || !has_joint[0] || !has_joint[1] || !has_alpha ||
         !has_beta || !has_kernel)
-        throw std::runtime_error("model: missing key (need period_s, alpha_z, beta_z, kernel, "
+        throw std::runtime_error("missing key (need period_s, alpha_z, beta_z, kernel, "
                                  "n_basis, h, joint hip, joint knee)");
     if (!(m.period_s > 0.0) || !(m.h > 0.0) || !(m.alpha_z > 0.0) || !(m.beta_z > 0.0))
-        throw std::runtime_error("model: period_s, h, alpha_z, beta_z must be > 0");
+        throw std::runtime_error("period_s, h, alpha_z, beta_z must be > 0");
     if (m.omega_demo <= 0.0)
         m.omega_demo = 2.0 * kPi / m.period_s;
     return m;
+}
+} // namespace
+
+Model read_model(const std::string &path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw std::runtime_error("cannot open model '" + path + "'");
+    std::string line;
+    if (!std::getline(in, line) || (line != "libcpg-model 1" && line != "libcpg-model 1\r"))
+        throw std::runtime_error("model '" + path + "': first line must be 'libcpg-model 1'");
+    try
+    {
+        return parse_model_body(in);
+    }
+    catch (const std::runtime_error &e)
+    {
+        // name the file: the parser's messages (and to_num's) only name the key
+        throw std::runtime_error("model '" + path + "': " + e.what());
+    }
 }
 
 } // namespace cpgsim

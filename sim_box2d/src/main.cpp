@@ -195,7 +195,9 @@ int main(int argc, char **argv)
         else if (a == "--iterations")
         {
             const char *s = val();
-            if (std::sscanf(s, "%d,%d", &c.velocity_iterations, &c.position_iterations) != 2)
+            char rest = '\0'; // a trailing character means a malformed value ("8,3x")
+            if (std::sscanf(s, "%d,%d%c", &c.velocity_iterations, &c.position_iterations,
+                            &rest) != 2)
             {
                 std::fprintf(stderr, "sim_box2d: --iterations V,P\n");
                 return 2;
@@ -211,9 +213,10 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    if (!(duration >= 0.0))
+    // at most 1e6 s, as cpg_sim_run, so the tick count fits a long
+    if (!(duration >= 0.0 && duration <= 1e6))
     {
-        std::fprintf(stderr, "sim_box2d: --duration must be >= 0\n");
+        std::fprintf(stderr, "sim_box2d: --duration must be in [0, 1e6] s\n");
         return 2;
     }
     if (!model.empty())
@@ -248,13 +251,17 @@ int main(int argc, char **argv)
     }
     if (progress)
         std::fprintf(stderr, "\n");
+    // a fall is a result (exit 0, "fell" in the summary); a controller error is a failure
+    int status = 0;
     if (rc == CPG_SIM_ERR_CPG)
+    {
         std::fprintf(stderr, "sim_box2d: controller error (see cpg_error in the summary)\n");
+        status = 1;
+    }
     const size_t n = cpg_sim_summary_json(sim, nullptr, 0);
     std::vector<char> buf(n + 1);
     cpg_sim_summary_json(sim, buf.data(), buf.size());
     std::fputs(buf.data(), stdout);
-    int status = 0;
     if (!summary_path.empty())
     {
         FILE *f = std::fopen(summary_path.c_str(), "w");

@@ -78,10 +78,57 @@ double mean_last(const std::vector<double> &v, size_t n)
         s += v[i];
     return s / static_cast<double>(k);
 }
+
+// Field name, value and range in the message, so a bad option is found at once.
+void require(bool ok, const char *field, double value, const char *range)
+{
+    if (ok)
+        return;
+    char b[160];
+    std::snprintf(b, sizeof b, "config %s = %g: must be %s", field, value, range);
+    throw std::invalid_argument(b);
+}
+
+// Every numeric field finite (NaN fails every comparison below) and in range.
+void check_config(const cpg_sim_config &c)
+{
+    require(c.dt > 0.0 && c.dt <= 0.02, "dt", c.dt, "in (0, 0.02] s");
+    require(c.omega0 > 0.0 && std::isfinite(c.omega0), "omega0", c.omega0, "finite and > 0 rad/s");
+    require(c.K >= 0.0 && c.K <= 1.0, "K", c.K, "in [0, 1]");
+    require(c.tau_max > 0.0 && std::isfinite(c.tau_max), "tau_max", c.tau_max, "finite and > 0 N m");
+    require(c.r0 >= 0.0 && std::isfinite(c.r0), "r0", c.r0, "finite and >= 0");
+    require(std::isfinite(c.y_m_hip), "y_m_hip", c.y_m_hip, "finite [rad]");
+    require(std::isfinite(c.y_m_knee), "y_m_knee", c.y_m_knee, "finite [rad]");
+    require(c.kp_hip >= 0.0 && std::isfinite(c.kp_hip), "kp_hip", c.kp_hip, "finite and >= 0 N m/rad");
+    require(c.kp_knee >= 0.0 && std::isfinite(c.kp_knee), "kp_knee", c.kp_knee,
+            "finite and >= 0 N m/rad");
+    require(c.kd >= 0.0 && std::isfinite(c.kd), "kd", c.kd, "finite and >= 0 N m s/rad");
+    require(c.actuation == CPG_SIM_ACT_MOTOR || c.actuation == CPG_SIM_ACT_TORQUE, "actuation",
+            c.actuation, "CPG_SIM_ACT_MOTOR or CPG_SIM_ACT_TORQUE");
+    require(c.init_noise >= 0.0 && std::isfinite(c.init_noise), "init_noise", c.init_noise,
+            "finite and >= 0 rad");
+    require(std::isfinite(c.init_hip), "init_hip", c.init_hip, "finite [rad]");
+    require(std::isfinite(c.init_knee), "init_knee", c.init_knee, "finite [rad]");
+    require(c.startup_duration >= 0.0 && std::isfinite(c.startup_duration), "startup_duration",
+            c.startup_duration, "finite and >= 0 s");
+    require(std::isfinite(c.startup_knee_lift), "startup_knee_lift", c.startup_knee_lift,
+            "finite [rad]");
+    require(c.startup_timeout >= 0.0 && std::isfinite(c.startup_timeout), "startup_timeout",
+            c.startup_timeout, "finite and >= 0 s");
+    require(c.refractory_s >= 0.0 && std::isfinite(c.refractory_s), "refractory_s",
+            c.refractory_s, "finite and >= 0 s");
+    require(c.torso_mass > 0.0 && std::isfinite(c.torso_mass), "torso_mass", c.torso_mass,
+            "finite and > 0 kg");
+    require(c.thigh_com >= 0.0 && c.thigh_com <= 0.2, "thigh_com", c.thigh_com, "in [0, 0.2] m");
+    require(c.friction >= 0.0 && std::isfinite(c.friction), "friction", c.friction,
+            "finite and >= 0");
+    require(std::isfinite(c.fall_hip_height), "fall_hip_height", c.fall_hip_height, "finite [m]");
+}
 } // namespace
 
 Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
 {
+    check_config(cfg); // before the (slower) model load, so a bad option fails fast
     if (cfg.model_file != nullptr && cfg.model_file[0] != '\0')
     {
         model_file_ = cfg.model_file;
@@ -96,14 +143,6 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
     }
     cfg_.demo_csv = nullptr;
     cfg_.model_file = nullptr;
-    if (!(cfg.dt > 0.0 && cfg.dt <= 0.02) || !(cfg.omega0 > 0.0) ||
-        !(cfg.K >= 0.0 && cfg.K <= 1.0) || !(cfg.tau_max > 0.0) || !(cfg.r0 >= 0.0) ||
-        !(cfg.kp_hip >= 0.0) || !(cfg.kp_knee >= 0.0) || !(cfg.kd >= 0.0) ||
-        (cfg.actuation != CPG_SIM_ACT_MOTOR && cfg.actuation != CPG_SIM_ACT_TORQUE) ||
-        !(cfg.init_noise >= 0.0) || !(cfg.startup_duration >= 0.0) ||
-        !(cfg.startup_timeout >= 0.0) || !(cfg.refractory_s >= 0.0) || !(cfg.torso_mass > 0.0) ||
-        !(cfg.thigh_com >= 0.0 && cfg.thigh_com <= 0.2))
-        throw std::invalid_argument("configuration value out of range");
 
     bp_.m_torso = cfg.torso_mass;
     bp_.c_thigh = cfg.thigh_com;
