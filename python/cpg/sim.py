@@ -36,8 +36,12 @@ _CHOICES = {
 # Python keyword -> cpg_sim_config field, for the numeric options.
 _FIELDS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "tau_max",
            "refractory_s", "startup_duration", "startup_knee_lift", "startup_timeout", "init_hip",
-           "init_knee", "init_noise", "torso_mass", "thigh_com", "foot_radius", "friction", "scale", "dt", "fall_hip_height",
-           "velocity_iterations", "position_iterations", "seed")
+           "init_knee", "init_noise", "torso_mass", "thigh_com", "foot_radius", "friction",
+           "scale", "dt", "fall_hip_height", "velocity_iterations", "position_iterations", "seed")
+_INT_FIELDS = ("seed", "velocity_iterations", "position_iterations")
+_INT_MAX = 2**31 - 1  # the C fields are int or unsigned
+_MAX_SECONDS = 1e6  # cpg_sim_run's limit, so the tick count fits a C long
+_JOINT_TYPES = {"hip": 0, "knee": 1}
 
 
 class SimError(RuntimeError):
@@ -91,9 +95,10 @@ class Sim:
                     raise ValueError("%s must be one of %s" % (key, sorted(_CHOICES[key])))
                 setattr(cfg, "torso_locked" if key == "torso" else key, _CHOICES[key][value])
             elif key in _FIELDS:
-                if key in ("seed", "velocity_iterations", "position_iterations"):
-                    if int(value) != value or value < 0:
-                        raise ValueError("%s must be a non-negative integer" % key)
+                if key in _INT_FIELDS:
+                    if not (isinstance(value, (int, np.integer)) and 0 <= value <= _INT_MAX):
+                        raise ValueError("%s must be an integer in [0, %d], got %r"
+                                         % (key, _INT_MAX, value))
                     setattr(cfg, key, int(value))
                 else:
                     v = float(value)
@@ -123,20 +128,22 @@ class Sim:
 
     def run(self, seconds: float) -> bool:
         """Advance by a duration [s]. Returns False once the robot has fallen."""
-        if not 0.0 <= seconds <= 1e6:
-            raise ValueError("seconds must be in [0, 1e6]")
-        rc = lib.cpg_sim_run(self._sim, float(seconds))
-        if rc == lib.CPG_SIM_ERR_CPG:
-            raise SimError(rc, "controller error: %s" % self.summary().get("cpg_error"))
-        return rc == lib.CPG_SIM_OK
+        seconds = float(seconds)
+        if not 0.0 <= seconds <= _MAX_SECONDS:
+            raise ValueError("seconds must be in [0, %g] s, got %r" % (_MAX_SECONDS, seconds))
+        return self._advanced(lib.cpg_sim_run(self._sim, seconds))
 
     def step(self, n: int = 1) -> bool:
         """Advance n ticks of dt. Returns False once the robot has fallen."""
-        if int(n) != n or n < 0:
-            raise ValueError("n must be a non-negative integer")
-        rc = lib.cpg_sim_step(self._sim, int(n))
+        max_ticks = int(_MAX_SECONDS / self._dt)
+        if not (isinstance(n, (int, np.integer)) and 0 <= n <= max_ticks):
+            raise ValueError("n must be an integer in [0, %d] ticks, got %r" % (max_ticks, n))
+        return self._advanced(lib.cpg_sim_step(self._sim, int(n)))
+
+    def _advanced(self, rc: int) -> bool:
+        """True while walking, False once fallen; SimError on a controller error."""
         if rc == lib.CPG_SIM_ERR_CPG:
-            raise SimError(rc, "controller error")
+            raise SimError(rc, "controller error: %s" % self.summary().get("cpg_error"))
         return rc == lib.CPG_SIM_OK
 
     def state(self) -> Dict[str, Any]:
@@ -185,7 +192,9 @@ class Sim:
 
     def weights(self, joint: str) -> np.ndarray:
         """Learned weights in use for 'hip' or 'knee' (2 n_basis) [rad]."""
-        t = {"hip": 0, "knee": 1}[joint]
+        if joint not in _JOINT_TYPES:
+            raise ValueError("joint must be 'hip' or 'knee', got %r" % (joint,))
+        t = _JOINT_TYPES[joint]
         n = lib.cpg_sim_model_weights(self._sim, t, ffi.NULL, 0)
         buf = np.zeros(n, dtype=np.float64)
         lib.cpg_sim_model_weights(self._sim, t, ffi.cast("double *", ffi.from_buffer(buf)), n)

@@ -109,6 +109,33 @@ def test_bad_options_raise():
         s.run(-1.0)
     with pytest.raises(ValueError):
         s.step(-5)
+    with pytest.raises(ValueError, match="seconds"):
+        s.run(float("nan"))
+    with pytest.raises(ValueError, match="ticks"):
+        s.step(2**70)
+    with pytest.raises(ValueError, match="joint"):
+        s.weights("ankle")
+
+
+@pytest.mark.parametrize("option, value", [("K", 2.0), ("omega0", -1.0), ("tau_max", 0.0),
+                                           ("thigh_com", 0.5), ("dt", 0.1)])
+def test_out_of_range_option_is_named(option, value):
+    with pytest.raises(ValueError, match=option):
+        sim.Sim(demo=DEMO, **{option: value})
+
+
+@pytest.mark.parametrize("option, value", [("seed", -1), ("seed", 2**40), ("seed", 1.5),
+                                           ("velocity_iterations", float("nan"))])
+def test_bad_integer_option_raises(option, value):
+    with pytest.raises(ValueError, match=option):
+        sim.Sim(demo=DEMO, **{option: value})
+
+
+def test_corrupted_model_names_the_file(tmp_path):
+    bad = tmp_path / "cut.cpgmodel"
+    bad.write_text("libcpg-model 1\nperiod_s 1.2\nn_basis 25\njoint hip y_m 0 w 1 2 3\n")
+    with pytest.raises(sim.SimError, match="cut.cpgmodel.*3 weights, expected 50"):
+        sim.Sim(model=bad)
 
 
 def test_pattern_legs_half_a_cycle_apart():
