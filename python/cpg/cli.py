@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import statistics
 import sys
 import time
@@ -12,24 +13,31 @@ from typing import List, Optional
 from cpg.data import CYCLE_FILE, JOINTS, bundled_path, read_recording
 
 
-def _positive_int(s: str) -> int:
+def _basis_count(s: str) -> int:
     v = int(s)
     if v < 2 or v > 256:
         raise argparse.ArgumentTypeError(f"must be in 2..256, got {v}")
     return v
 
 
+def _positive_int(s: str) -> int:
+    v = int(s)
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {v}")
+    return v
+
+
 def _positive_float(s: str) -> float:
     v = float(s)
-    if not v > 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {v}")
+    if not (v > 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"must be finite and > 0, got {v}")
     return v
 
 
 def _add_learning_args(p: argparse.ArgumentParser) -> None:
     from cpg.demo import N_HARMONICS
     from cpg.learn import ALPHA_Z, BETA_Z, H_PER_BASIS
-    p.add_argument("--basis", "-N", type=_positive_int, default=25,
+    p.add_argument("--basis", "-N", type=_basis_count, default=25,
                    help="kernels per joint type N (default 25)")
     p.add_argument("--learner", choices=("rls", "batch"), default="batch",
                    help="C incremental RLS-LWR or C batch least squares (default batch)")
@@ -41,7 +49,7 @@ def _add_learning_args(p: argparse.ArgumentParser) -> None:
                    help=f"DMP gain alpha_z (default {ALPHA_Z:g})")
     p.add_argument("--beta-z", type=_positive_float, default=BETA_Z,
                    help=f"DMP gain beta_z (default {BETA_Z:g})")
-    p.add_argument("--harmonics", type=int, default=N_HARMONICS,
+    p.add_argument("--harmonics", type=_positive_int, default=N_HARMONICS,
                    help=f"harmonics of the periodic fit (default {N_HARMONICS})")
     p.add_argument("--period", type=_positive_float, default=None,
                    help="override the identified period [s]")
@@ -187,23 +195,27 @@ def build_parser() -> argparse.ArgumentParser:
                                    "with each C learner.")
     b.add_argument("demo", nargs="?", default=default_demo, metavar="DEMO.csv",
                    help="gait CSV (default: the bundled cycle)")
-    b.add_argument("--basis", "-N", type=_positive_int, default=25, help="kernels (default 25)")
-    b.add_argument("--repeats", type=int, default=51, help="repeats (default 51)")
+    b.add_argument("--basis", "-N", type=_basis_count, default=25, help="kernels (default 25)")
+    b.add_argument("--repeats", type=_positive_int, default=51, help="repeats (default 51)")
     b.set_defaults(func=cmd_bench)
 
     r = sub.add_parser("robustness", help="fit the 0.9-1.3 s and other-cycle variants",
                        description="Fit time-scaled, re-cut and perturbed real cycles with "
                                    "the default parameters and print the errors.")
     r.add_argument("--learner", choices=("rls", "batch"), default="batch")
-    r.add_argument("--basis", "-N", type=_positive_int, default=25)
+    r.add_argument("--basis", "-N", type=_basis_count, default=25)
     r.set_defaults(func=cmd_robustness)
     return p
 
 
 def main(argv: Optional[List[str]] = None) -> int:
+    from cpg import CpgError
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args))
-    except ValueError as e:
+    except ValueError as e:  # bad input: a malformed file or an option out of range
         print(f"error: {e}", file=sys.stderr)
         return 2
+    except (CpgError, OSError) as e:  # a C status, or a file that cannot be written
+        print(f"error: {e}", file=sys.stderr)
+        return 1

@@ -127,6 +127,17 @@ def test_cli_errors_and_help(tmp_path):
     assert _cli("fit", "x.csv", "--basis", "1").returncode == 2
 
 
+@pytest.mark.parametrize("option", ["--h", "--alpha-z", "--period"])
+def test_cli_rejects_non_finite_options(cycle_path, option):
+    r = _cli("fit", str(cycle_path), option, "inf")
+    assert r.returncode == 2 and "must be finite" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_cli_unwritable_output_is_an_error_not_a_traceback(cycle_path, tmp_path):
+    r = _cli("fit", str(cycle_path), "--out", str(tmp_path / "no" / "such" / "m.cpgmodel"))
+    assert r.returncode == 1 and r.stderr.startswith("error:") and "Traceback" not in r.stderr
+
+
 def test_figures_are_written(tmp_path):
     r = _cli("figures", "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
