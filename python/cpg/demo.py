@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, Optional, Tuple
+from typing import Dict, Optional
 
 import numpy as np
 
@@ -50,12 +50,6 @@ class Demonstration:
     def mean(self, joint: str) -> float:
         """Mean angle over the cycle [rad] (the learning y_m)."""
         return self.series[joint].a0
-
-    def sample(self, joint: str, n: int, dt: float = DT) -> Tuple[np.ndarray, np.ndarray]:
-        """y at t_i = i dt, i = 0..n [rad] (n + 1 values) and the forward
-        differences (y[i+1] - y[i]) / dt, i = 0..n-1 [rad/s] (PAPER.md 1.4)."""
-        y = self.series[joint](np.arange(n + 1) * dt)
-        return y, np.diff(y) / dt
 
     def at_phase(self, joint: str, phi: np.ndarray) -> np.ndarray:
         """Demonstrated angle at phase phi [rad] -> [rad]."""

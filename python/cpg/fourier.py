@@ -47,10 +47,6 @@ class FourierSeries:
         return FourierSeries(self.period, self.a0, self.a * c + self.b * s,
                              self.b * c - self.a * s)
 
-    def scaled(self, gain: float, offset: float = 0.0) -> "FourierSeries":
-        """gain * y + offset."""
-        return FourierSeries(self.period, gain * self.a0 + offset, gain * self.a, gain * self.b)
-
     @staticmethod
     def fit(t: np.ndarray, y: np.ndarray, period: float, n_harmonics: int) -> "FourierSeries":
         """Least-squares fit of K harmonics of the given period to samples (t, y)."""

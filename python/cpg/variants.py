@@ -4,7 +4,7 @@ bundled trial (toe-off to toe-off, re-phased to heel strike), and the bundled
 cycle with a smooth random periodic perturbation."""
 from __future__ import annotations
 
-from typing import Dict, List, Tuple
+from typing import List, Tuple
 
 import numpy as np
 
@@ -47,9 +47,3 @@ def variants() -> List[Tuple[str, Demonstration]]:
     for seed in (1, 2):
         out.append((f"cycle perturbed, seed {seed}", perturbed(base, seed=seed)))
     return out
-
-
-def summary(results: Dict[str, Dict[str, float]]) -> str:
-    """One line per variant: rmse hip/knee [deg]."""
-    return "\n".join(f"{k:40s} hip {v['hip']:.4f} knee {v['knee']:.4f} deg rms"
-                     for k, v in results.items())
