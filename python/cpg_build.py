@@ -70,9 +70,12 @@ def generate_cdef() -> str:
 
 # The Python-side assert handler: libcpg calls cpg_assert_failed on a failed
 # CPG_ASSERT; under CPG_USER_ASSERT we forward it to Python and return, so the
-# check that follows the assert returns its error status.
+# check that follows the assert returns its error status. The preprocessed cdef
+# has no #define constants; "#define NAME ..." makes cffi take the value from
+# the header at compile time (no hand-kept copy).
 _EXTRA_CDEF = """
 extern "Python" void cpg_py_assert_failed(const char *cond, const char *file, int line);
+#define CPG_LWR_MAX_BASIS ...
 """
 
 _SOURCE = r"""

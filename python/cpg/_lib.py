@@ -18,6 +18,8 @@ IS_FIXED_POINT: bool = bool(lib.cpg_is_fixed_point())
 DTYPE: np.dtype = np.dtype(np.int32 if IS_FIXED_POINT else np.float32)
 #: Fractional bits of cpg_scalar (16 in the fixed build, 0 for float) [-].
 FRAC_BITS: int = int(lib.cpg_scalar_frac_bits())
+#: Most kernels per regressor (CPG_LWR_MAX_BASIS) [-].
+MAX_BASIS: int = int(lib.CPG_LWR_MAX_BASIS)
 _ONE = float(1 << FRAC_BITS)
 _INT32_MAX = 2**31 - 1
 

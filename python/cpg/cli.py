@@ -10,13 +10,14 @@ import time
 from pathlib import Path
 from typing import List, Optional
 
+from cpg._lib import MAX_BASIS
 from cpg.data import CYCLE_FILE, JOINTS, bundled_path, read_recording
 
 
 def _basis_count(s: str) -> int:
     v = int(s)
-    if v < 2 or v > 256:
-        raise argparse.ArgumentTypeError(f"must be in 2..256, got {v}")
+    if v < 2 or v > MAX_BASIS:
+        raise argparse.ArgumentTypeError(f"must be in 2..{MAX_BASIS}, got {v}")
     return v
 
 

@@ -6,7 +6,8 @@ from typing import Any, Dict, Optional, Sequence
 import numpy as np
 
 from cpg._cpg import ffi, lib
-from cpg._lib import DTYPE, check, float_array, from_scalar, ptr, scalar_arg, set_fields, to_scalar
+from cpg._lib import (DTYPE, MAX_BASIS, check, float_array, from_scalar, ptr, scalar_arg,
+                      set_fields, to_scalar)
 
 HIP = int(lib.CPG_TYPE_HIP)
 KNEE = int(lib.CPG_TYPE_KNEE)
@@ -96,7 +97,7 @@ class Controller:
                 d.weights[t] = ptr(a)
         length = lib.cpg_controller_storage_len(n, d.lwr.learn)
         if length == 0:
-            raise ValueError(f"n_basis must be in 2..256, got {n}")
+            raise ValueError(f"n_basis must be in 2..{MAX_BASIS}, got {n}")
         self._def = d
         self._storage = np.zeros(length, DTYPE)
         self._c = ffi.new("cpg_controller *")

@@ -6,8 +6,8 @@ from typing import Optional
 import numpy as np
 
 from cpg._cpg import ffi, lib
-from cpg._lib import (DTYPE, check, checked_array, float_array, from_scalar, ptr, scalar_arg,
-                      set_fields, to_scalar)
+from cpg._lib import (DTYPE, MAX_BASIS, check, checked_array, float_array, from_scalar, ptr,
+                      scalar_arg, set_fields, to_scalar)
 
 KERNELS = {"von_mises": lib.CPG_KERNEL_VON_MISES, "gaussian": lib.CPG_KERNEL_GAUSSIAN}
 
@@ -43,7 +43,7 @@ class Lwr:
         n = int(d.n_basis)
         length = lib.cpg_lwr_storage_len(n, d.learn)
         if length == 0:
-            raise ValueError(f"n_basis must be in 2..256, got {n}")
+            raise ValueError(f"n_basis must be in 2..{MAX_BASIS}, got {n}")
         self._def = d
         self._storage = np.zeros(length, DTYPE)
         self._c = ffi.new("cpg_lwr *")

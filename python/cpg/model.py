@@ -10,6 +10,7 @@ from typing import Any, Dict, Union
 
 import numpy as np
 
+from cpg._lib import MAX_BASIS
 from cpg.data import JOINTS
 
 MAGIC = "libcpg-model"
@@ -47,8 +48,8 @@ class Model:
             raise ValueError(f"learner must be one of {LEARNERS}, got {self.learner!r}")
         if self.kernel not in KERNELS:
             raise ValueError(f"kernel must be one of {KERNELS}, got {self.kernel!r}")
-        if not 2 <= self.n_basis <= 256:
-            raise ValueError(f"n_basis must be in 2..256, got {self.n_basis}")
+        if not 2 <= self.n_basis <= MAX_BASIS:
+            raise ValueError(f"n_basis must be in 2..{MAX_BASIS}, got {self.n_basis}")
         for name in ("period_s", "alpha_z", "beta_z", "h"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):

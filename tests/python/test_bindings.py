@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import math
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,6 +11,7 @@ from conftest import DT_EFF, SCALAR_EPS
 
 import cpg
 from cpg._cpg import ffi, lib
+from cpg._lib import MAX_BASIS
 
 
 def test_build_flags_are_consistent():
@@ -16,6 +19,14 @@ def test_build_flags_are_consistent():
     assert cpg.DTYPE == (np.int32 if cpg.IS_FIXED_POINT else np.float32)
     assert cpg.FRAC_BITS == (16 if cpg.IS_FIXED_POINT else 0)
     assert ffi.sizeof("cpg_scalar") == 4
+
+
+def test_max_basis_is_the_header_value():
+    header = Path(__file__).resolve().parents[2] / "libcpg" / "include" / "cpg" / "lwr.h"
+    m = re.search(r"#define CPG_LWR_MAX_BASIS (\d+)", header.read_text())
+    assert m and MAX_BASIS == int(m.group(1))
+    with pytest.raises(ValueError, match=f"2..{MAX_BASIS}"):
+        cpg.Lwr(n_basis=MAX_BASIS + 1)
 
 
 def test_scalar_round_trip():
