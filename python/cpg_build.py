@@ -35,13 +35,10 @@ def _find_libcpg() -> Path:
 LIBCPG = _find_libcpg()
 FIXED = os.environ.get("CPG_FIXED_POINT", "0").lower() not in ("", "0", "off", "false", "no")
 
-# Sources in the order of libcpg/CMakeLists.txt.
-_SOURCES = ["base.c", "scalar.c", "osc.c", "lwr.c", "dmp.c", "gait.c", "pd.c", "controller.c"]
-
-
 def _relative_sources() -> list[str]:
-    """Source paths relative to the current directory (setuptools rejects absolute ones)."""
-    return [os.path.relpath(LIBCPG / "src" / s) for s in _SOURCES]
+    """Every libcpg/src/*.c (no hand-kept list to drift from libcpg/CMakeLists.txt), relative
+    to the current directory (setuptools rejects absolute paths)."""
+    return [os.path.relpath(p) for p in sorted((LIBCPG / "src").glob("*.c"))]
 
 
 def _macros() -> list[tuple[str, str | None]]:

@@ -23,8 +23,10 @@ if not (SIM / "include" / "cpg_sim.h").is_file() or not (LIBCPG / "include" / "c
     raise RuntimeError("sim_box2d/ or libcpg/ sources not found under %s; build from a checkout "
                        "of the repository or set CPG_SOURCE_DIR" % ROOT)
 
-_SIM_SOURCES = ["biped.cpp", "learn.cpp", "walker.cpp", "sim_api.cpp"]
-_CPG_SOURCES = ["base.c", "scalar.c", "osc.c", "lwr.c", "dmp.c", "gait.c", "pd.c", "controller.c"]
+# Every source of the cpg_sim library (all but the binary's main.cpp) and of libcpg, found
+# rather than listed, so a new file cannot be forgotten here.
+_SOURCES = ([p for p in sorted((SIM / "src").glob("*.cpp")) if p.name != "main.cpp"]
+            + sorted((LIBCPG / "src").glob("*.c")))
 
 
 def _rel(p: Path) -> str:
@@ -44,7 +46,7 @@ ffibuilder.cdef(generate_cdef())
 ffibuilder.set_source(
     "cpg._sim",
     '#include "cpg_sim.h"\n',
-    sources=[_rel(SIM / "src" / s) for s in _SIM_SOURCES] + [_rel(LIBCPG / "src" / s) for s in _CPG_SOURCES],
+    sources=[_rel(p) for p in _SOURCES],
     include_dirs=[_rel(SIM / "include"), _rel(SIM / "src"), _rel(LIBCPG / "include")],
     # GCC >= 11 compiles C++ as C++17 by default (sim_api.cpp checks __cplusplus);
     # no -std flag here because the same flags also reach the C sources.
