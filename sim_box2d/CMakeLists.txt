@@ -44,6 +44,7 @@ if(CPG_BUILD_TESTS)
   add_test(NAME sim.cli_walk COMMAND sim_box2d --duration 3
     --demo ${PROJECT_SOURCE_DIR}/data/gait/opensim_subject01_walk_right_cycle.csv)
   set_tests_properties(sim.cli_walk PROPERTIES PASS_REGULAR_EXPRESSION "\"fell\": false")
-  add_test(NAME sim.cli_bad_option COMMAND sim_box2d --no-such-option)
-  set_tests_properties(sim.cli_bad_option PROPERTIES WILL_FAIL TRUE)
+  # Bad input (options out of range, NaN, missing or corrupted files): message and exit != 0.
+  add_test(NAME sim.cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bad_input.sh
+    $<TARGET_FILE:sim_box2d> ${PROJECT_SOURCE_DIR}/data/gait/opensim_subject01_walk_right_cycle.csv)
 endif()
