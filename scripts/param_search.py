@@ -41,6 +41,8 @@ from __future__ import annotations
 import argparse
 import csv
 import itertools
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -51,6 +53,8 @@ ROOT = Path(__file__).resolve().parents[1]
 DEMO = ROOT / "data" / "gait" / "opensim_subject01_walk_right_cycle.csv"
 SOURCE = {"demo": DEMO}  # or {"model": path} with --model
 TABLE2 = {"kd": 0.05, "kp_scale": 1.0, "y_m_hip": 0.0, "r0": 0.7, "y_m_knee": 0.35}
+_EVALUATED = itertools.count(1)  # candidates evaluated so far, for the progress line
+_START = time.monotonic()
 
 
 KNEE_LIMITS = (0.0, 2.6)  # rad, the sim's knee joint limits (biped.hpp): no hyperextension
@@ -152,6 +156,12 @@ def evaluate(params: dict, duration: float) -> dict:
     out["omega_max"] = round(max(finals), 3) if finals else ""
     out["cot_mean"] = round(float(np.mean(cots)), 4) if len(cots) == 9 else ""
     out["changed"] = sum(1 for k in ("kd", "kp_scale", "y_m_hip") if params[k] != TABLE2[k])
+    # progress on stderr (the tables on stdout are the result): the search takes minutes
+    verdict = ("walks" if out["walks"] else "%d of 9 fell" % falls if falls
+               else "no fall, but omega spread or slip out of bounds")
+    print("param_search: candidate %d (%s): %s, %.0f s elapsed"
+          % (next(_EVALUATED), ", ".join("%s %s" % (k, params[k]) for k in sorted(params)), verdict,
+             time.monotonic() - _START), file=sys.stderr, flush=True)
     return out
 
 
