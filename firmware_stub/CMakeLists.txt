@@ -29,17 +29,24 @@ target_compile_options(cpg PRIVATE -fstack-usage)
 set_target_properties(cpg PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 
 # Optimisation level per libcpg source (no CPU flags here): "file.c=-O3;other.c=-O2",
-# appended after the build type's level. The M4F configuration is MinSizeRel (-Os)
-# with lwr.c, the kernel basis and prediction, at -O3 (scripts/bench_firmware.sh
-# measures the trade-off); -fno-partial-inlining keeps the shared init body whole.
-if(CPG_FIXED_POINT)
-  set(_fw_source_opt_default "")
-else()
-  set(_fw_source_opt_default "lwr.c=-O3 -fno-partial-inlining")
+# appended after the build type's level; "default" is the list below, "" none.
+# The M4F configuration is MinSizeRel (-Os) with these (scripts/bench_firmware.sh
+# measures the trade-off against plain -O3 and -Os): in lwr.c (kernel basis and
+# prediction) and osc.c, -Os with a larger inlining limit inlines the small
+# per-kernel helpers (lwr_psi, lwr_window_start, lwr_basis_matches, cpg_wrap_2pi)
+# without growing the cold paths; pd.c at -O2. The fixed-point build is -O3 (Release).
+set(CPG_FW_SOURCE_OPT "default" CACHE STRING
+  "per-source optimisation of libcpg in the firmware build (file.c=flags;...)")
+set(_fw_source_opt "${CPG_FW_SOURCE_OPT}")
+if(_fw_source_opt STREQUAL "default")
+  if(CPG_FIXED_POINT)
+    set(_fw_source_opt "")
+  else()
+    set(_fw_source_opt "lwr.c=-Os --param=max-inline-insns-size=40"
+      "osc.c=-Os --param=max-inline-insns-size=40" "pd.c=-O2")
+  endif()
 endif()
-set(CPG_FW_SOURCE_OPT "${_fw_source_opt_default}" CACHE STRING
-  "per-source optimisation of libcpg in the firmware build")
-foreach(_e IN LISTS CPG_FW_SOURCE_OPT)
+foreach(_e IN LISTS _fw_source_opt)
   string(FIND "${_e}" "=" _eq)
   string(SUBSTRING "${_e}" 0 ${_eq} _src)
   math(EXPR _eq "${_eq} + 1")

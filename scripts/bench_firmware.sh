@@ -21,9 +21,10 @@ cfg() { # dir build-type extra-args...
   cmake --build "$d" -j2 > "$d.build.log" 2>&1 || { cat "$d.build.log"; exit 1; }
 }
 mkdir -p $B
-# the M4F configuration: -Os (MinSizeRel) with lwr.c at -O3 (CPG_FW_SOURCE_OPT's
-# default, firmware_stub/CMakeLists.txt); m4-O3 and m4-Os are the references
-cfg $B/m4 MinSizeRel
+# the M4F configuration: -Os (MinSizeRel) with the per-source levels of
+# CPG_FW_SOURCE_OPT=default (firmware_stub/CMakeLists.txt); m4-O3 and m4-Os are
+# the references
+cfg $B/m4 MinSizeRel -DCPG_FW_SOURCE_OPT=default
 cfg $B/m4-O3 Release -DCPG_FW_SOURCE_OPT=
 cfg $B/m4-Os MinSizeRel -DCPG_FW_SOURCE_OPT=
 cfg $B/m0 Release -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS"
@@ -39,7 +40,8 @@ run() { # machine dir image -> "mean max ram"
 verdict() { [ "$1" -le "$2" ] && echo pass || echo FAIL; }
 
 echo "libcpg firmware figures ($(date -u +%Y-%m-%d), qemu-system-arm $(qemu-system-arm --version | head -1 | awk '{print $4}'), $(arm-none-eabi-gcc --version | head -1))"
-echo "M4F: Cortex-M4F float, mps2-an386, -Os (MinSizeRel) with libcpg/src/lwr.c at -O3; M0: Cortex-M0 Q16.16, microbit, -O3 (Release)"
+echo "M4F: Cortex-M4F float, mps2-an386, -Os (MinSizeRel) + per-source levels (CPG_FW_SOURCE_OPT=default:" \
+  "lwr.c, osc.c -Os --param=max-inline-insns-size=40, pd.c -O2); M0: Cortex-M0 Q16.16, microbit, -O3 (Release)"
 echo
 printf "%-34s %10s %10s %10s %8s\n" "instructions per tick (4 joints)" "mean" "max" "target" "verdict"
 for core in M4F M0; do

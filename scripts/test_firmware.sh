@@ -2,7 +2,8 @@
 # Firmware checks (called by scripts/test_all.sh):
 #  1. cross-builds the Cortex-M4F float image (mps2-an386) and the Cortex-M0
 #     Q16.16 image (microbit, stand-in for M0+) with cmake/arm-none-eabi.cmake:
-#     M4F -Os with lwr.c at -O3 (the measured configuration), M0 -O3;
+#     M4F -Os with per-source levels (the measured configuration,
+#     firmware_stub/CMakeLists.txt CPG_FW_SOURCE_OPT), M0 -O3;
 #  2. runs the replay images (N = 25, runtime and on-line learning) under
 #     qemu-system-arm and compares their torques with the same firmware loop
 #     built for the host (FW_HOST): Q16.16 bit for bit; float within 1e-4 N m
@@ -46,7 +47,7 @@ done
 
 echo "== firmware: cross builds (Cortex-M4F float, Cortex-M0 Q16.16)"
 cmake -S . -B $B/m4 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
-  -DCMAKE_BUILD_TYPE=MinSizeRel -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null 2>&1
+  -DCMAKE_BUILD_TYPE=MinSizeRel -DCPG_FW_SOURCE_OPT=default -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null 2>&1
 cmake -S . -B $B/m0 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
   -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON \
   -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS" >/dev/null 2>&1
@@ -54,8 +55,8 @@ cmake --build $B/m4 -j2 >/dev/null
 cmake --build $B/m0 -j2 >/dev/null
 
 fail=0
-echo "== firmware: flash budget of libcpg in the replay image (recorded; a regression fails)"
-for t in m4:12288 m0:36864; do
+echo "== firmware: flash budget of libcpg in the replay image (M4F: the 8 KB target; M0: recorded with headroom)"
+for t in m4:8192 m0:36864; do  # M4F: the issue-5 target
   IFS=: read -r core budget <<<"$t"
   fl=$(python3 firmware_stub/tools/mapsize.py $B/$core/firmware_stub/cpg_fw.map | awk '{print $12}')
   if [ "$fl" -le "$budget" ]; then echo "$core: libcpg flash $fl B <= budget $budget B"

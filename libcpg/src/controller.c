@@ -256,9 +256,24 @@ static void controller_enter_walk(cpg_controller *ctl, int leg)
     ctl->mode = CPG_MODE_WALK;
 }
 
-/* Start-up: minimum-jerk move to the heel-strike posture; returns true when the
- * CPG should take over (touchdown of the lifted leading foot, or timeout). */
-static bool controller_startup(cpg_controller *ctl, const cpg_sensors *in, cpg_output *out)
+/* Start-up: true when the CPG should take over (touchdown of the lifted leading
+ * foot, or timeout). */
+static bool controller_startup_done(cpg_controller *ctl, const cpg_sensors *in)
+{
+    const cpg_controller_kept *d = &ctl->def;
+    const int lead = d->startup_leg;
+    const cpg_scalar T = d->startup_duration;
+    if (!in->contact[lead])
+        ctl->lead_lifted = true;
+    const bool touchdown = ctl->lead_lifted && in->contact[lead] &&
+                           ctl->time >= cpg_mul(CPG_S(0.5), T);
+    return touchdown || ctl->time >= cpg_add(T, d->startup_timeout);
+}
+
+/* Start-up: minimum-jerk move to the heel-strike posture. Not computed on the
+ * tick that hands over to the CPG (the CPG writes q_des then), which keeps that
+ * tick, the longest, short. */
+static void controller_startup(const cpg_controller *ctl, cpg_output *out)
 {
     const cpg_controller_kept *d = &ctl->def;
     const int lead = d->startup_leg;
@@ -288,11 +303,6 @@ static bool controller_startup(cpg_controller *ctl, const cpg_sensors *in, cpg_o
         out->q_des[j] = qd;
         out->qd_des[j] = qdd;
     }
-    if (!in->contact[lead])
-        ctl->lead_lifted = true;
-    const bool touchdown = ctl->lead_lifted && in->contact[lead] &&
-                           ctl->time >= cpg_mul(CPG_S(0.5), T);
-    return touchdown || ctl->time >= cpg_add(T, d->startup_timeout);
 }
 
 cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, cpg_scalar dt,
@@ -322,9 +332,13 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
         ctl->started = true;
     }
 
-    if (ctl->mode == CPG_MODE_STARTUP)
-        n_des = CPG_JOINT_COUNT; /* controller_startup writes them all */
-    if (ctl->mode == CPG_MODE_STARTUP && controller_startup(ctl, sensors, out))
+    const bool handover = ctl->mode == CPG_MODE_STARTUP && controller_startup_done(ctl, sensors);
+    if (ctl->mode == CPG_MODE_STARTUP && !handover)
+    {
+        controller_startup(ctl, out);
+        n_des = CPG_JOINT_COUNT; /* all written */
+    }
+    if (handover)
     {
         cpg_gait_event ev;
         /* the touchdown of the leading leg is the CPG's first heel strike */
