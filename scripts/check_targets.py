@@ -25,7 +25,7 @@ from cpg import sim
 ROOT = Path(__file__).resolve().parents[1]
 DEMO = ROOT / "data" / "gait" / "opensim_subject01_walk_right_cycle.csv"
 SOURCE = {"demo": DEMO}  # sim.Sim keywords for every walk: model source (--model) and parameters
-PENDULUM = 7.874  # rad/s, eq (21) with sqrt(l_human / l_robot)
+PENDULUM = sim.PENDULUM_OMEGA  # rad/s, eq (21) with sqrt(l_human / l_robot)
 
 
 # The final omega is the mean omega-hat over the last 100 steps (~27 s of the 60 s walk, well

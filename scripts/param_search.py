@@ -187,9 +187,9 @@ def plot_wide(rows: list, path: Path) -> None:
                     (r["kin_touchdown_rad"], r["omega_star"]), fontsize=6, xytext=(3, 3),
                     textcoords="offset points")
     ax.axvline(np.pi, color="k", ls=":", lw=1)
-    ax.axhline(7.874, color="C3", ls=":", lw=1)
+    ax.axhline(sim.PENDULUM_OMEGA, color="C3", ls=":", lw=1)
     ax.text(np.pi, ax.get_ylim()[1], " pi", va="top", fontsize=8)
-    ax.text(ax.get_xlim()[0], 7.874, " pendulum 7.87", va="bottom", fontsize=7, color="C3")
+    ax.text(ax.get_xlim()[0], sim.PENDULUM_OMEGA, " pendulum 7.87", va="bottom", fontsize=7, color="C3")
     ax.set_xlabel("stance-leg phase at which the swing foot lands under perfect tracking [rad]")
     ax.set_ylabel("adapted omega, mean of the runs that did not fall [rad/s]")
     ax.set_title("Where eq (19) lands is set by the pattern's touchdown phase "

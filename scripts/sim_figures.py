@@ -35,7 +35,7 @@ from cpg import sim  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 DEMO = ROOT / "data" / "gait" / "opensim_subject01_walk_right_cycle.csv"
 SOURCE = {"demo": DEMO}  # or {"model": path} with --model
-PENDULUM = 7.874
+PENDULUM = sim.PENDULUM_OMEGA  # rad/s, eq (21) with sqrt(l_human / l_robot)
 JOINTS = [("lhip", "left hip"), ("lknee", "left knee"), ("rhip", "right hip"), ("rknee", "right knee")]
 
 

@@ -25,8 +25,10 @@ try:
 except ImportError as exc:  # pragma: no cover - depends on the build
     raise ImportError("cpg._sim is not built (needs libbox2d-dev; reinstall the package)") from exc
 
-__all__ = ["Sim", "SimError", "Walk", "walk", "LOG_COLUMNS", "default_demo"]
+__all__ = ["Sim", "SimError", "Walk", "walk", "LOG_COLUMNS", "PENDULUM_OMEGA", "default_demo"]
 
+#: Pendulum estimate of the walking frequency, eq (21), PAPER.md erratum 7 [rad/s].
+PENDULUM_OMEGA: float = float(lib.cpg_sim_pendulum_omega())
 LOG_COLUMNS = tuple(ffi.string(lib.cpg_sim_log_column(i)).decode() for i in range(lib.cpg_sim_log_cols()))
 
 _CHOICES = {

@@ -101,6 +101,9 @@ extern "C"
     cpg_sim_config cpg_sim_default_config(void);
     /// The defaults with the paper's Table II values exactly (Kd 0.05, y_m hip 0).
     cpg_sim_config cpg_sim_paper_config(void);
+    /// The pendulum estimate of the walking frequency the summary compares with: eq (21)
+    /// with the length ratio corrected (PAPER.md erratum 7) [rad/s].
+    double cpg_sim_pendulum_omega(void);
     /// Build the robot and the controller (learning from the demo, or reading the model).
     /// @return CPG_SIM_OK or an error; err (may be NULL) receives the message.
     int cpg_sim_create(const cpg_sim_config *cfg, cpg_sim **out, char *err, size_t err_len);

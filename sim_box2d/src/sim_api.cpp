@@ -81,6 +81,11 @@ extern "C"
         return c;
     }
 
+    double cpg_sim_pendulum_omega(void)
+    {
+        return cpgsim::kPendulumOmega;
+    }
+
     int cpg_sim_create(const cpg_sim_config *cfg, cpg_sim **out, char *err, size_t err_len)
     {
         set_err(err, err_len, "");

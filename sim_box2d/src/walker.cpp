@@ -26,7 +26,6 @@ const size_t kLogCols = sizeof kLogColumns / sizeof kLogColumns[0];
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kPendulumOmega = 7.874; // eq (21), ratio l_human/l_robot (PAPER.md 2 #3)
 
 cpg_scalar S(double v)
 {

@@ -16,6 +16,9 @@ namespace cpgsim
 /// Log columns, one row per tick (state at the start of the tick, commands of the tick).
 extern const char *const kLogColumns[];
 extern const size_t kLogCols;
+/// Pendulum estimate of the walking frequency, eq (21) with the ratio corrected (PAPER.md
+/// erratum 7: sqrt(l_human / l_robot)) [rad/s].
+constexpr double kPendulumOmega = 7.874;
 
 /// One heel strike as the controller reported it.
 struct StepEvent

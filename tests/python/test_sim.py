@@ -153,3 +153,11 @@ def test_pattern_legs_half_a_cycle_apart():
     # knee flexion stays within the robot's limits: no hyperextension demanded beyond
     # the knee limit's slack, swing flexion below 1.2 rad
     assert q[:, 1].min() > -0.05 and q[:, 1].max() < 1.2
+
+
+def test_pendulum_estimate_is_eq21_with_the_corrected_ratio():
+    # PAPER.md erratum 7: omega_human sqrt(l_human / l_robot) with omega_human 5.370 rad/s,
+    # l_human 0.86 m (1.76 m x 0.49, rounded as in the paper), l_robot 0.4 m
+    expected = 5.370 * math.sqrt(0.86 / 0.4)
+    assert sim.PENDULUM_OMEGA == pytest.approx(expected, abs=5e-4)
+    assert sim.Sim(demo=DEMO, log=False).summary()["omega_pendulum"] == sim.PENDULUM_OMEGA
