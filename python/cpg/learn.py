@@ -135,10 +135,11 @@ def teaching_samples(demo: Demonstration, joint: str, n_passes: int,
 
 
 def _teach(dmp: Dmp, y: np.ndarray, ydot: np.ndarray, omega: float, dt: float,
-           start: int, lwr: Optional[Lwr], phi: Optional[np.ndarray]) -> np.ndarray:
+           start: int, lwr: Optional[Lwr], phi: Optional[np.ndarray]) -> Tuple[np.ndarray, float]:
     """Run cpg_dmp_teach over the samples; from index start on, either collect the
     targets (lwr None) or feed each to cpg_lwr_update (the RLS learner; returns
-    no targets). Calls lib directly: this loop is the learning-time budget."""
+    no targets). Also returns z after the warm-up (the samples before start) [rad].
+    Calls lib directly: this loop is the learning-time budget."""
     teach, update = lib.cpg_dmp_teach, lib.cpg_lwr_update
     dc = dmp._c
     out = ffi.new("cpg_scalar *")
@@ -151,6 +152,7 @@ def _teach(dmp: Dmp, y: np.ndarray, ydot: np.ndarray, omega: float, dt: float,
         s = teach(dc, ys[k], yds[k], w, h, out)
         if s:
             check(s, "cpg_dmp_teach")
+    z_start = dmp.z
     if lwr is None:
         for k in range(start, n):
             s = teach(dc, ys[k], yds[k], w, h, out)
@@ -169,15 +171,16 @@ def _teach(dmp: Dmp, y: np.ndarray, ydot: np.ndarray, omega: float, dt: float,
             s = update(lc, ps[k], one, out[0])
             if s:
                 check(s, "cpg_lwr_update")
-    return np.asarray(targets)
+    return np.asarray(targets), z_start
 
 
 def learn_joint(demo: Demonstration, joint: str, learner: str = "batch", n_basis: int = 25,
                 h: Optional[float] = None, kernel: str = "von_mises",
                 alpha_z: float = ALPHA_Z, beta_z: float = BETA_Z, n_passes: Optional[int] = None,
-                dt: float = DT) -> Tuple[Lwr, Dmp]:
-    """Learn the forcing term of one joint; returns the regressor and the teaching
-    DMP (its z after the last sample is the demo's z at that phase)."""
+                dt: float = DT) -> Tuple[Lwr, float]:
+    """Learn the forcing term of one joint; returns the regressor and the
+    demonstration's z at phase 0 [rad] (the teaching recursion's z after the warm-up
+    stretch that ends at t = 0: the limit-cycle state the reproduction starts from)."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
     if joint not in demo.series:
@@ -191,9 +194,9 @@ def learn_joint(demo: Demonstration, joint: str, learner: str = "batch", n_basis
     phi, y, ydot, start = teaching_samples(demo, joint, passes, alpha_z, dt)
     teacher = Dmp(lwr, alpha_z=alpha_z, beta_z=beta_z, y_m=y_m, y0=float(y[0]), z0=0.0)
     if learner == "rls":
-        _teach(teacher, y, ydot, demo.omega, dt, start, lwr, phi)
+        _, z0 = _teach(teacher, y, ydot, demo.omega, dt, start, lwr, phi)
     else:
-        f = _teach(teacher, y, ydot, demo.omega, dt, start, None, None)
+        f, z0 = _teach(teacher, y, ydot, demo.omega, dt, start, None, None)
         pa = to_scalar(phi[start:])
         ra = to_scalar(np.ones(pa.size))
         fa = np.ascontiguousarray(f.astype(pa.dtype))
@@ -201,18 +204,7 @@ def learn_joint(demo: Demonstration, joint: str, learner: str = "batch", n_basis
                                     ffi.cast("cpg_scalar *", ffi.from_buffer(ra)),
                                     ffi.cast("cpg_scalar *", ffi.from_buffer(fa)), pa.size),
               "cpg_lwr_fit_batch")
-    return lwr, teacher
-
-
-def limit_cycle_state(demo: Demonstration, joint: str, alpha_z: float, beta_z: float,
-                      dt: float = DT) -> Tuple[float, float]:
-    """(y, z) of the demonstration at phase 0 [rad]: z from the teaching recursion
-    run over the warm-up stretch ending at t = 0."""
-    phi, y, ydot, start = teaching_samples(demo, joint, 0, alpha_z, dt)
-    lwr = Lwr(n_basis=2, learn=False)
-    t = Dmp(lwr, alpha_z=alpha_z, beta_z=beta_z, y_m=demo.mean(joint), y0=float(y[0]))
-    _teach(t, y[:start], ydot[:start], demo.omega, dt, start, None, None)
-    return float(demo.series[joint](np.zeros(1))[0]), t.z
+    return lwr, z0
 
 
 def reproduce(lwr: Lwr, demo: Demonstration, joint: str, y0: float, z0: float,
@@ -242,9 +234,9 @@ def fit(demo: Demonstration, learner: str = "batch", n_basis: int = 25,
     t_learn = 0.0
     for j in JOINTS:
         t0 = time.perf_counter()
-        lwr, _ = learn_joint(demo, j, learner, n_basis, hh, kernel, alpha_z, beta_z, n_passes)
+        lwr, z0 = learn_joint(demo, j, learner, n_basis, hh, kernel, alpha_z, beta_z, n_passes)
         t_learn += time.perf_counter() - t0
-        y0, z0 = limit_cycle_state(demo, j, alpha_z, beta_z)
+        y0 = float(demo.series[j](np.zeros(1))[0])  # the demonstration at phase 0 [rad]
         joints[j] = JointModel(lwr.weights, demo.mean(j), y0, z0)
         errors[j] = reproduce(lwr, demo, j, y0, z0, alpha_z, beta_z)
     return FitResult(demo, learner, n_basis, hh, kernel, alpha_z, beta_z, joints, errors,
