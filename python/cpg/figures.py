@@ -31,7 +31,7 @@ def demonstration(rec: Recording, demo: Demonstration, path: Path) -> None:
     t_fit = np.linspace(0.0, demo.period_s, 600)
     for ax, j in zip(axes, JOINTS):
         ax.plot(rec.t - demo.heel_strike_s, rec.angles_deg[j], "o", ms=3, color="0.4",
-                label="recorded (60 Hz)")
+                label=f"recorded ({1.0 / rec.dt:.0f} Hz)")
         ax.plot(t_fit, np.rad2deg(demo.series[j](t_fit)), "-", color="C0",
                 label=f"periodic fit ({demo.series[j].n_harmonics} harmonics)")
         ax.set_ylabel(f"{j} angle [deg]")
