@@ -12,6 +12,7 @@ import numpy as np
 
 from cpg._lib import MAX_BASIS
 from cpg.data import JOINTS
+from cpg.learn import FitResult
 
 MAGIC = "libcpg-model"
 VERSION = 1
@@ -245,10 +246,8 @@ class Model:
         return "\n".join(out)
 
 
-def from_fit(result: "object") -> Model:
+def from_fit(result: FitResult) -> Model:
     """A Model from a cpg.learn.FitResult."""
-    from cpg.learn import FitResult
-    assert isinstance(result, FitResult)
     src = " ".join(str(result.demo.source).split())
     return Model(source=src, learner=result.learner, period_s=result.demo.period_s,
                  alpha_z=result.alpha_z, beta_z=result.beta_z, kernel=result.kernel,
