@@ -11,7 +11,8 @@ from cpg._lib import (DTYPE, MAX_BASIS, check, float_array, from_scalar, ptr, sc
 
 HIP = int(lib.CPG_TYPE_HIP)
 KNEE = int(lib.CPG_TYPE_KNEE)
-_SCALAR_OUT = ("torque", "q_des", "qd_des", "phi")
+#: cpg_output fields of type cpg_scalar (converted to SI floats); the rest are integers.
+_SCALAR_OUT = ("torque", "q_des", "qd_des", "phi", "omega_hat", "t_step", "phi_before")
 
 
 def _struct_dtype(ctype: str, fields: Dict[str, Any]) -> np.dtype:
@@ -57,8 +58,7 @@ def _out_dict(a: np.ndarray) -> Dict[str, np.ndarray]:
     res: Dict[str, np.ndarray] = {}
     for name in OUTPUT_DTYPE.names or ():
         v = a[name]
-        res[name] = from_scalar(v) if (name in _SCALAR_OUT or name in ("omega_hat", "t_step",
-                                                                       "phi_before")) else v.copy()
+        res[name] = from_scalar(v) if name in _SCALAR_OUT else v.copy()
     return res
 
 
