@@ -109,6 +109,8 @@ class Sim:
                     setattr(cfg, key, v)
             else:
                 raise TypeError("unknown option %r" % key)
+        if model is not None and demo is not None:
+            raise ValueError("give demo or model, not both")
         if model is not None:
             m = ffi.new("char[]", str(model).encode())
             self._keep.append(m)

@@ -64,7 +64,7 @@ int main(int argc, char **argv)
             c = cpg_sim_paper_config();
     std::string demo = kDefaultDemo, model, log_path, summary_path;
     double duration = 20.0;
-    bool quiet = false;
+    bool quiet = false, demo_given = false;
     for (int i = 1; i < argc; ++i)
     {
         const std::string a = argv[i];
@@ -102,7 +102,10 @@ int main(int argc, char **argv)
         else if (a == "--no-adapt")
             c.adapt = 0;
         else if (a == "--demo")
+        {
             demo = val();
+            demo_given = true;
+        }
         else if (a == "--model")
             model = val();
         else if (a == "--log")
@@ -217,6 +220,11 @@ int main(int argc, char **argv)
     if (!(duration >= 0.0 && duration <= 1e6))
     {
         std::fprintf(stderr, "sim_box2d: --duration must be in [0, 1e6] s\n");
+        return 2;
+    }
+    if (demo_given && !model.empty())
+    {
+        std::fprintf(stderr, "sim_box2d: give --demo or --model, not both\n");
         return 2;
     }
     if (!model.empty())

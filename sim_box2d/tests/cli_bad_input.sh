@@ -9,13 +9,16 @@ trap 'rm -rf "$TMP"' EXIT
 head -c 400 "$DEMO" >"$TMP/corrupt.cpgmodel"           # not a model at all
 printf 'libcpg-model 1\nn_basis 25\njoint hip y_m 0 w 1 2\n' >"$TMP/cut.cpgmodel"
 fails=0
-# expect ARGS... -- MESSAGE: exit status != 0 and MESSAGE on stderr
+# expect ARGS... -- MESSAGE: exit status != 0 and MESSAGE on stderr; --demo DEMO is
+# added unless ARGS name a --model or --demo (the default demo path is relative to the
+# repository root)
 expect() {
   local args=() msg
   while [ "$1" != "--" ]; do args+=("$1"); shift; done
   msg=$2
+  [[ " ${args[*]} " == *" --model "* || " ${args[*]} " == *" --demo "* ]] || args+=(--demo "$DEMO")
   local err rc
-  err=$("$SIM" --quiet --duration 0.1 --demo "$DEMO" "${args[@]}" 2>&1 >/dev/null)
+  err=$("$SIM" --quiet --duration 0.1 "${args[@]}" 2>&1 >/dev/null)
   rc=$?
   if [ "$rc" -eq 0 ] || ! grep -qF -- "$msg" <<<"$err"; then
     echo "FAIL: ${args[*]}: exit $rc, stderr '$err' (want non-zero and '$msg')"
@@ -37,6 +40,7 @@ expect --model /nonexistent/m.cpgmodel -- "cannot open model '/nonexistent/m.cpg
 expect --model "$TMP/corrupt.cpgmodel" -- "first line must be 'libcpg-model 1'"
 expect --model "$TMP/cut.cpgmodel" -- "cut.cpgmodel': joint hip has 2 weights, expected 50"
 expect --demo /nonexistent/d.csv -- "cannot open demo CSV"
+expect --model "$TMP/cut.cpgmodel" --demo "$DEMO" -- "give --demo or --model, not both"
 expect --no-such-option -- "unknown option"
 expect --summary /nonexistent/s.json -- "cannot write '/nonexistent/s.json'"
 [ "$fails" -eq 0 ] && echo "cli_bad_input: all rejected" || exit 1

@@ -104,6 +104,8 @@ def test_bad_options_raise():
         sim.Sim(demo="/nonexistent/demo.csv")
     with pytest.raises(sim.SimError):
         sim.Sim(model="/nonexistent/model.cpgmodel")
+    with pytest.raises(ValueError, match="not both"):
+        sim.Sim(demo=DEMO, model="/nonexistent/model.cpgmodel")
     s = sim.Sim(demo=DEMO)
     with pytest.raises(ValueError):
         s.run(-1.0)
