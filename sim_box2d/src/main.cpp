@@ -43,7 +43,9 @@ void usage(FILE *f)
         "  --foot-radius M --friction MU --scale UNITS_PER_M --iterations V,P --dt S\n"
         "  --torso-mass KG --thigh-com M   model ablations (Table I: 1.0; COM 0.1 m from the hip)\n"
         "  --quiet             no progress line\n"
-        "  --help              this text\n",
+        "  --help              this text\n"
+        "Exit status: 0 when the walk ran (a fall is a result: \"fell\" in the summary), 1 for an\n"
+        "unreadable or malformed file or a controller error, 2 for a bad option or value.\n",
         kDefaultDemo);
 }
 
@@ -235,10 +237,11 @@ int main(int argc, char **argv)
 
     cpg_sim *sim = nullptr;
     char err[512];
-    if (cpg_sim_create(&c, &sim, err, sizeof err) != CPG_SIM_OK)
+    const int created = cpg_sim_create(&c, &sim, err, sizeof err);
+    if (created != CPG_SIM_OK)
     {
         std::fprintf(stderr, "sim_box2d: %s\n", err);
-        return 1;
+        return created == CPG_SIM_ERR_ARG ? 2 : 1; // a value out of range is a bad option
     }
     // run in 1 s chunks so long runs show progress
     int rc = CPG_SIM_OK;
