@@ -83,6 +83,10 @@ def main() -> int:
     ap.add_argument("--kd", type=float, help="PD damping [N m s/rad] (default: the sim's)")
     ap.add_argument("--out", type=Path, default=ROOT / "figures" / "sim" / "targets.json")
     a = ap.parse_args()
+    if a.model is not None and not a.model.is_file():
+        ap.error("--model %s: no such file" % a.model)
+    if not 0.0 < a.duration <= 1e6:
+        ap.error("--duration must be in (0, 1e6] s, got %r" % a.duration)
     if a.model is not None:
         SOURCE.clear()
         SOURCE["model"] = a.model

@@ -332,6 +332,10 @@ def main() -> None:
                     help="also choose the pattern by kinematic consistency and by energy")
     ap.add_argument("--out", type=Path, default=ROOT / "figures" / "sim")
     a = ap.parse_args()
+    if a.model is not None and not a.model.is_file():
+        ap.error("--model %s: no such file" % a.model)
+    if not 0.0 < a.duration <= 1e6:
+        ap.error("--duration must be in (0, 1e6] s, got %r" % a.duration)
     if a.model is not None:
         SOURCE.clear()
         SOURCE["model"] = a.model

@@ -255,6 +255,8 @@ def main() -> None:
     ap.add_argument("--out", type=Path, default=ROOT / "figures" / "sim")
     ap.add_argument("--no-gif", action="store_true")
     a = ap.parse_args()
+    if a.model is not None and not a.model.is_file():
+        ap.error("--model %s: no such file" % a.model)
     if a.model is not None:
         SOURCE.clear()
         SOURCE["model"] = a.model
