@@ -8,7 +8,6 @@ Q16.16 build; the default is the float build.
 from __future__ import annotations
 
 import os
-import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -57,12 +56,10 @@ def generate_cdef() -> str:
     if FIXED:
         cmd.append("-DCPG_FIXED_POINT")
     cmd.append(str(LIBCPG / "include" / "cpg" / "cpg.h"))
-    text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    # Drop anything cffi's parser rejects should it leak through: static inline
-    # function bodies (never expected under CPG_CFFI_CDEF) and extern "C".
-    text = re.sub(r"static\s+inline[^{;]*\{(?:[^{}]|\{[^{}]*\})*\}", "", text)
-    text = text.replace('extern "C"', "extern")
-    return text
+    # Under CPG_CFFI_CDEF the headers expose declarations only (no system includes, no
+    # inline bodies), so the output is cffi's input as it is; anything else is a header
+    # bug that cffi's parser reports at build time.
+    return subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
 
 
 # The Python-side assert handler: libcpg calls cpg_assert_failed on a failed
