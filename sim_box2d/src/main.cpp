@@ -1,6 +1,7 @@
 // sim_box2d: walk the Box2D biped on the libcpg controller, print the summary.
 #include "cpg_sim.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
