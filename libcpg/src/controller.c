@@ -100,10 +100,10 @@ static cpg_status controller_find_cycle(const cpg_controller *ctl, int type, con
         /* 2pi / CYCLE_STEPS is not a whole number of LSBs: place each grid
          * phase to the nearest LSB and step by the difference, so that a
          * period is exactly 2pi and the cycle matches the float build's */
-        const cpg_scalar phi_next = cpg_div(
-            cpg_mul(cpg_from_int(i % CYCLE_STEPS + 1), CPG_TWO_PI), cpg_from_int(CYCLE_STEPS));
-        osc.phi = cpg_div(cpg_mul(cpg_from_int(i % CYCLE_STEPS), CPG_TWO_PI),
-                          cpg_from_int(CYCLE_STEPS));
+        const cpg_scalar phi_next = cpg_div(cpg_mul(cpg_from_int(i % CYCLE_STEPS + 1), CPG_TWO_PI),
+                                            cpg_from_int(CYCLE_STEPS));
+        osc.phi =
+            cpg_div(cpg_mul(cpg_from_int(i % CYCLE_STEPS), CPG_TWO_PI), cpg_from_int(CYCLE_STEPS));
         s = controller_dmp_step(&dmp, lwr, &osc, cpg_sub(phi_next, osc.phi));
         (void)dphi;
 #else
@@ -265,8 +265,8 @@ static bool controller_startup_done(cpg_controller *ctl, const cpg_sensors *in)
     const cpg_scalar T = d->startup_duration;
     if (!in->contact[lead])
         ctl->lead_lifted = true;
-    const bool touchdown = ctl->lead_lifted && in->contact[lead] &&
-                           ctl->time >= cpg_mul(CPG_S(0.5), T);
+    const bool touchdown =
+        ctl->lead_lifted && in->contact[lead] && ctl->time >= cpg_mul(CPG_S(0.5), T);
     return touchdown || ctl->time >= cpg_add(T, d->startup_timeout);
 }
 
@@ -284,9 +284,13 @@ static void controller_startup(const cpg_controller *ctl, cpg_output *out)
     const cpg_scalar b =
         cpg_mul(s3, cpg_add(CPG_S(10.0), cpg_mul(s, cpg_sub(cpg_mul(CPG_S(6.0), s), CPG_S(15.0)))));
     const cpg_scalar in_move = (ctl->time < T) ? CPG_S(1.0) : CPG_S(0.0);
-    const cpg_scalar bd = cpg_mul(in_move, cpg_div(cpg_mul(CPG_S(30.0), cpg_mul(s2, cpg_mul(cpg_sub(CPG_S(1.0), s), cpg_sub(CPG_S(1.0), s)))), T));
+    const cpg_scalar bd =
+        cpg_mul(in_move, cpg_div(cpg_mul(CPG_S(30.0), cpg_mul(s2, cpg_mul(cpg_sub(CPG_S(1.0), s),
+                                                                          cpg_sub(CPG_S(1.0), s)))),
+                                 T));
     const cpg_scalar bump = cpg_sin(cpg_mul(CPG_PI, s));
-    const cpg_scalar bump_d = cpg_mul(in_move, cpg_div(cpg_mul(CPG_PI, cpg_cos(cpg_mul(CPG_PI, s))), T));
+    const cpg_scalar bump_d =
+        cpg_mul(in_move, cpg_div(cpg_mul(CPG_PI, cpg_cos(cpg_mul(CPG_PI, s))), T));
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
         const int t = type_of(j);
@@ -313,8 +317,8 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
      * error path (no memset of the whole struct on every tick) */
     out->heel_strike = CPG_LEG_NONE;
     out->mode = ctl->mode;
-    cpg_status s = ctl->mode == CPG_MODE_FAULT ? CPG_ERR_STATE
-                                                : controller_check_sensors(ctl, sensors, dt);
+    cpg_status s =
+        ctl->mode == CPG_MODE_FAULT ? CPG_ERR_STATE : controller_check_sensors(ctl, sensors, dt);
     if (s != CPG_OK)
     {
         memset(out, 0, sizeof *out);

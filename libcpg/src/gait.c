@@ -29,9 +29,8 @@ cpg_status cpg_gait_init(cpg_gait *gait, const cpg_gait_def *def)
     CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
     if (!cpg_isfinite(def->omega0) || !cpg_isfinite(def->K) || !cpg_isfinite(def->r0) ||
         !cpg_isfinite(def->mu) || !cpg_isfinite(def->refractory_s) ||
-        !cpg_isfinite(def->min_swing_s) ||
-        !cpg_isfinite(def->meas_ratio_max) || !cpg_isfinite(def->omega_min) ||
-        !cpg_isfinite(def->omega_max))
+        !cpg_isfinite(def->min_swing_s) || !cpg_isfinite(def->meas_ratio_max) ||
+        !cpg_isfinite(def->omega_min) || !cpg_isfinite(def->omega_max))
         return CPG_ERR_NUMERIC;
     if (def->omega0 <= CPG_S(0.0) || def->K < CPG_S(0.0) || def->K > CPG_S(1.0) ||
         def->r0 < CPG_S(0.0) || def->mu <= CPG_S(0.0) || def->refractory_s < CPG_S(0.0) ||

@@ -126,7 +126,8 @@ static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scal
     if (st != CPG_OK)
         return st;
     const int n = def->n_basis;
-    if (centres != NULL && (centres->n_basis != n || centres->cos_c == NULL || centres->sin_c == NULL))
+    if (centres != NULL &&
+        (centres->n_basis != n || centres->cos_c == NULL || centres->sin_c == NULL))
         return CPG_ERR_ARG;
     const size_t need = centres != NULL ? CPG_LWR_SHARED_STORAGE_LEN(n, def->learn)
                                         : CPG_LWR_STORAGE_LEN(n, def->learn);
@@ -277,7 +278,7 @@ static void lwr_bound_p(cpg_scalar *p, cpg_scalar p0)
         p[0] = floor_v;
     if (p[2] < floor_v)
         p[2] = floor_v;
-    /* |p01| <= 0.999 sqrt(p00 p11), so det > 0 */
+        /* |p01| <= 0.999 sqrt(p00 p11), so det > 0 */
 #if defined(CPG_FIXED_POINT)
     /* compared on exact squares (0.998 ~ 0.999^2) so the two square roots run
      * only when the clamp is active; sqrt(p00) sqrt(p11) stays in P format */
@@ -324,9 +325,9 @@ static void lwr_rls_kernel(cpg_lwr *lwr, int k, cpg_scalar psi, cpg_scalar x0, c
         q[1] = cpg_div(q[1], lambda);
         q[2] = cpg_div(q[2], lambda);
     }
-    if (!cpg_isfinite(n0) || !cpg_isfinite(n1) || !cpg_isfinite(q[0]) ||
-        !cpg_isfinite(q[1]) || !cpg_isfinite(q[2]) || cpg_is_saturated(n0) ||
-        cpg_is_saturated(n1) || cpg_is_saturated(q[0]) || cpg_is_saturated(q[2]))
+    if (!cpg_isfinite(n0) || !cpg_isfinite(n1) || !cpg_isfinite(q[0]) || !cpg_isfinite(q[1]) ||
+        !cpg_isfinite(q[2]) || cpg_is_saturated(n0) || cpg_is_saturated(n1) ||
+        cpg_is_saturated(q[0]) || cpg_is_saturated(q[2]))
     {
         if (cpg_is_saturated(n0) || cpg_is_saturated(n1) || cpg_is_saturated(q[0]) ||
             cpg_is_saturated(q[2]))
@@ -392,9 +393,8 @@ cpg_status cpg_lwr_basis_eval(const cpg_lwr *lwr, cpg_scalar phi, cpg_lwr_basis 
 /* The basis was computed for kernels identical to lwr's. */
 static bool lwr_basis_matches(const cpg_lwr *lwr, const cpg_lwr_basis *b)
 {
-    return b->n_basis == lwr->n_basis && b->n_win == 2 * lwr->n_half + 1 &&
-           b->h == lwr->def.h && b->kernel == (int)lwr->def.kernel &&
-           (unsigned)b->k0 < (unsigned)lwr->n_basis;
+    return b->n_basis == lwr->n_basis && b->n_win == 2 * lwr->n_half + 1 && b->h == lwr->def.h &&
+           b->kernel == (int)lwr->def.kernel && (unsigned)b->k0 < (unsigned)lwr->n_basis;
 }
 
 cpg_status cpg_lwr_predict_basis(const cpg_lwr *lwr, const cpg_lwr_basis *basis, cpg_scalar r,

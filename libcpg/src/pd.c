@@ -38,8 +38,8 @@ cpg_status cpg_pd_step(cpg_pd *pd, cpg_scalar q_des, cpg_scalar qd_des, cpg_scal
     CPG_CHECK(pd != NULL && tau != NULL, CPG_ERR_ARG);
     if (!cpg_isfinite(q_des) || !cpg_isfinite(qd_des) || !cpg_isfinite(q) || !cpg_isfinite(qd))
         return CPG_ERR_NUMERIC;
-    cpg_scalar u = cpg_add(cpg_mul(pd->def.kp, cpg_sub(q_des, q)),
-                           cpg_mul(pd->def.kd, cpg_sub(qd_des, qd)));
+    cpg_scalar u =
+        cpg_add(cpg_mul(pd->def.kp, cpg_sub(q_des, q)), cpg_mul(pd->def.kd, cpg_sub(qd_des, qd)));
     cpg_scalar mag = cpg_abs(u);
     if (mag > pd->tau_peak)
         pd->tau_peak = mag;

@@ -25,11 +25,11 @@
 /// On any error the instance is left exactly as it was before the call.
 typedef enum cpg_status
 {
-    CPG_OK = 0,               ///< Success.
-    CPG_ERR_ARG = -1,         ///< NULL pointer, bad cookie, value out of range.
-    CPG_ERR_STORAGE = -2,     ///< Caller storage too short.
-    CPG_ERR_NUMERIC = -3,     ///< NaN/inf input or a near-zero divisor.
-    CPG_ERR_STATE = -4        ///< Call not valid in the current state.
+    CPG_OK = 0,           ///< Success.
+    CPG_ERR_ARG = -1,     ///< NULL pointer, bad cookie, value out of range.
+    CPG_ERR_STORAGE = -2, ///< Caller storage too short.
+    CPG_ERR_NUMERIC = -3, ///< NaN/inf input or a near-zero divisor.
+    CPG_ERR_STATE = -4    ///< Call not valid in the current state.
 } cpg_status;
 
 /// Static string naming a status ("CPG_OK", "CPG_ERR_ARG", ...). Never NULL.

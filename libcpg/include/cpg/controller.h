@@ -96,52 +96,53 @@ typedef struct cpg_output
 /// Parameters. Start from cpg_controller_default_def().
 typedef struct cpg_controller_def
 {
-    cpg_lwr_def lwr;                            ///< Kernels (same for hip and knee).
-    const cpg_scalar *weights[CPG_TYPE_COUNT];  ///< Learned weights (2 n_basis each) [rad]; copied at init; NULL = zero.
-    cpg_dmp_def dmp[CPG_TYPE_COUNT];            ///< Transformation systems; y_m is the run-time offset.
-    cpg_scalar sign[CPG_TYPE_COUNT];            ///< Robot sign per joint type, +1 or -1 [-].
-    cpg_gait_def gait;                          ///< Network, heel strikes, frequency update.
-    cpg_pd_def pd[CPG_TYPE_COUNT];              ///< PD gains per joint type.
-    cpg_scalar startup_duration;                ///< Length of the first-step move, >= 0 [s].
-    cpg_scalar startup_knee_lift;               ///< Extra flexion of the leading knee mid-move [rad].
-    cpg_scalar startup_timeout;                 ///< Wait for touchdown after the move, >= 0 [s].
-    int startup_leg;                            ///< Leading leg (cpg_leg).
-    cpg_scalar q_limit;                         ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
-    cpg_scalar dt_max;                          ///< Largest accepted dt, > 0 [s].
-    uint32_t internal_cookie;                   ///< Set by cpg_controller_default_def(); do not touch.
+    cpg_lwr_def lwr;                           ///< Kernels (same for hip and knee).
+    const cpg_scalar *weights[CPG_TYPE_COUNT]; ///< Learned weights (2 n_basis each) [rad]; copied
+                                               ///< at init; NULL = zero.
+    cpg_dmp_def dmp[CPG_TYPE_COUNT]; ///< Transformation systems; y_m is the run-time offset.
+    cpg_scalar sign[CPG_TYPE_COUNT]; ///< Robot sign per joint type, +1 or -1 [-].
+    cpg_gait_def gait;               ///< Network, heel strikes, frequency update.
+    cpg_pd_def pd[CPG_TYPE_COUNT];   ///< PD gains per joint type.
+    cpg_scalar startup_duration;     ///< Length of the first-step move, >= 0 [s].
+    cpg_scalar startup_knee_lift;    ///< Extra flexion of the leading knee mid-move [rad].
+    cpg_scalar startup_timeout;      ///< Wait for touchdown after the move, >= 0 [s].
+    int startup_leg;                 ///< Leading leg (cpg_leg).
+    cpg_scalar q_limit;              ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
+    cpg_scalar dt_max;               ///< Largest accepted dt, > 0 [s].
+    uint32_t internal_cookie;        ///< Set by cpg_controller_default_def(); do not touch.
 } cpg_controller_def;
 
 /// The part of the def the controller keeps after init (the gait, lwr and pd
 /// defs live on in the modules, the weights in storage). Internal.
 typedef struct cpg_controller_kept
 {
-    cpg_dmp_def dmp[CPG_TYPE_COUNT];   ///< Transformation systems (y0, z0 as given).
-    cpg_scalar sign[CPG_TYPE_COUNT];   ///< Robot sign per joint type [-].
-    cpg_scalar startup_duration;       ///< [s]
-    cpg_scalar startup_knee_lift;      ///< [rad]
-    cpg_scalar startup_timeout;        ///< [s]
-    int startup_leg;                   ///< cpg_leg.
-    cpg_scalar q_limit;                ///< [rad]
-    cpg_scalar dt_max;                 ///< [s]
-    bool learn;                        ///< On-line learning.
+    cpg_dmp_def dmp[CPG_TYPE_COUNT]; ///< Transformation systems (y0, z0 as given).
+    cpg_scalar sign[CPG_TYPE_COUNT]; ///< Robot sign per joint type [-].
+    cpg_scalar startup_duration;     ///< [s]
+    cpg_scalar startup_knee_lift;    ///< [rad]
+    cpg_scalar startup_timeout;      ///< [s]
+    int startup_leg;                 ///< cpg_leg.
+    cpg_scalar q_limit;              ///< [rad]
+    cpg_scalar dt_max;               ///< [s]
+    bool learn;                      ///< On-line learning.
 } cpg_controller_kept;
 
 /// The controller. Read the documented fields only.
 typedef struct cpg_controller
 {
-    cpg_lwr lwr[CPG_TYPE_COUNT];        ///< Regressors (hip, knee).
-    cpg_dmp dmp[CPG_JOINT_COUNT];       ///< One DMP per joint.
-    cpg_scalar teach_z[CPG_JOINT_COUNT]; ///< Teaching state z per joint (learn mode) [rad].
-    cpg_gait gait;                      ///< The network.
-    cpg_pd pd[CPG_JOINT_COUNT];         ///< One tracker per joint.
+    cpg_lwr lwr[CPG_TYPE_COUNT];           ///< Regressors (hip, knee).
+    cpg_dmp dmp[CPG_JOINT_COUNT];          ///< One DMP per joint.
+    cpg_scalar teach_z[CPG_JOINT_COUNT];   ///< Teaching state z per joint (learn mode) [rad].
+    cpg_gait gait;                         ///< The network.
+    cpg_pd pd[CPG_JOINT_COUNT];            ///< One tracker per joint.
     cpg_scalar cycle_y[CPG_TYPE_COUNT][2]; ///< Limit-cycle y at phase 0 and pi [rad].
     cpg_scalar cycle_z[CPG_TYPE_COUNT][2]; ///< Limit-cycle z at phase 0 and pi [rad].
     cpg_scalar q_start[CPG_JOINT_COUNT];   ///< Posture at the first tick [rad].
-    cpg_scalar time;                    ///< Time since init or reset [s].
-    int mode;                           ///< cpg_mode.
-    bool started;                       ///< First tick seen.
-    bool lead_lifted;                   ///< Start-up: leading foot has left the ground.
-    cpg_controller_kept def;            ///< What init keeps of the def.
+    cpg_scalar time;                       ///< Time since init or reset [s].
+    int mode;                              ///< cpg_mode.
+    bool started;                          ///< First tick seen.
+    bool lead_lifted;                      ///< Start-up: leading foot has left the ground.
+    cpg_controller_kept def;               ///< What init keeps of the def.
 } cpg_controller;
 
 /// Storage length in cpg_scalar elements (0 if n_basis is out of range).

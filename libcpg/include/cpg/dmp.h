@@ -41,25 +41,25 @@ typedef enum cpg_dmp_target
 /// Parameters of one transformation system. Start from cpg_dmp_default_def().
 typedef struct cpg_dmp_def
 {
-    cpg_scalar alpha_z;    ///< Gain alpha_z, > 0 [-].
-    cpg_scalar beta_z;     ///< Gain beta_z, > 0 [-].
-    cpg_scalar y_m;        ///< Offset (anchor) of the oscillation [rad].
-    cpg_scalar y0;         ///< Initial output y(0) [rad].
-    cpg_scalar z0;         ///< Initial state z(0) [rad].
-    cpg_dmp_target target; ///< Learning target form.
+    cpg_scalar alpha_z;       ///< Gain alpha_z, > 0 [-].
+    cpg_scalar beta_z;        ///< Gain beta_z, > 0 [-].
+    cpg_scalar y_m;           ///< Offset (anchor) of the oscillation [rad].
+    cpg_scalar y0;            ///< Initial output y(0) [rad].
+    cpg_scalar z0;            ///< Initial state z(0) [rad].
+    cpg_dmp_target target;    ///< Learning target form.
     uint32_t internal_cookie; ///< Set by cpg_dmp_default_def(); do not touch.
 } cpg_dmp_def;
 
 /// One transformation system. Read the documented fields only.
 typedef struct cpg_dmp
 {
-    cpg_scalar y;        ///< Desired position [rad].
-    cpg_scalar z;        ///< Scaled velocity state [rad].
-    cpg_scalar ydot;     ///< Desired velocity of the last step, omega (z + f) [rad/s].
-    cpg_scalar f;        ///< Forcing term of the last step [rad].
-    cpg_scalar y_m;      ///< Current offset [rad].
-    const cpg_lwr *lwr;  ///< Forcing-term regressor (not owned; may be shared).
-    cpg_dmp_def def;     ///< Copy of the def.
+    cpg_scalar y;       ///< Desired position [rad].
+    cpg_scalar z;       ///< Scaled velocity state [rad].
+    cpg_scalar ydot;    ///< Desired velocity of the last step, omega (z + f) [rad/s].
+    cpg_scalar f;       ///< Forcing term of the last step [rad].
+    cpg_scalar y_m;     ///< Current offset [rad].
+    const cpg_lwr *lwr; ///< Forcing-term regressor (not owned; may be shared).
+    cpg_dmp_def def;    ///< Copy of the def.
 } cpg_dmp;
 
 /// Defaults: alpha_z = 25, beta_z = 6.25, y_m = y0 = z0 = 0, exact target.
@@ -94,7 +94,7 @@ CPG_API cpg_status cpg_dmp_set_offset(cpg_dmp *dmp, cpg_scalar y_m);
 /// after each step (either output may be NULL).
 /// @param[out] y (n) [rad] @param[out] ydot (n) [rad/s] @param[out] phi (n) [rad] (may be NULL)
 /// @return first error status of a step (outputs up to it are written), or CPG_OK.
-CPG_API cpg_status cpg_dmp_run(cpg_dmp *dmp, cpg_osc *osc, cpg_scalar dt, size_t n,
-                               cpg_scalar *y, cpg_scalar *ydot, cpg_scalar *phi);
+CPG_API cpg_status cpg_dmp_run(cpg_dmp *dmp, cpg_osc *osc, cpg_scalar dt, size_t n, cpg_scalar *y,
+                               cpg_scalar *ydot, cpg_scalar *phi);
 
 #endif /* CPG_DMP_H */

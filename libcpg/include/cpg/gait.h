@@ -11,8 +11,8 @@
 /// foot that is not the current stance foot), at least refractory_s after the
 /// previous strike, and only after that foot has been off the ground for at
 /// least min_swing_s (a bounce right after lift-off is not a touchdown).
-/// Contact chatter after a touchdown therefore produces one strike. The measured frequency pi/T_step is clamped to
-/// [omega_hat / meas_ratio_max, omega_hat * meas_ratio_max] and to
+/// Contact chatter after a touchdown therefore produces one strike. The measured frequency
+/// pi/T_step is clamped to [omega_hat / meas_ratio_max, omega_hat * meas_ratio_max] and to
 /// [omega_min, omega_max], so one missed or spurious event cannot throw
 /// omega_hat far away. The paper's literal behaviour is recovered with
 /// refractory_s = 0, min_swing_s = 0, meas_ratio_max = 0 (off), alternate = false and wide
@@ -59,13 +59,14 @@ typedef enum cpg_leg
 /// Parameters of the network. Start from cpg_gait_default_def().
 typedef struct cpg_gait_def
 {
-    cpg_scalar omega0;         ///< Initial frequency estimate, > 0 [rad/s].
-    cpg_scalar K;              ///< Frequency-update gain of eq (19), in [0, 1] [-].
-    bool adapt;                ///< Apply eq (19) at heel strikes.
-    cpg_scalar r0;             ///< Relative amplitude of every oscillator, >= 0 [-].
-    cpg_scalar mu;             ///< Amplitude gain, > 0 [-].
-    cpg_scalar refractory_s;   ///< Minimum time between heel strikes, >= 0 [s].
-    cpg_scalar min_swing_s;    ///< Minimum time a foot is off the ground before its touchdown counts, >= 0 [s].
+    cpg_scalar omega0;       ///< Initial frequency estimate, > 0 [rad/s].
+    cpg_scalar K;            ///< Frequency-update gain of eq (19), in [0, 1] [-].
+    bool adapt;              ///< Apply eq (19) at heel strikes.
+    cpg_scalar r0;           ///< Relative amplitude of every oscillator, >= 0 [-].
+    cpg_scalar mu;           ///< Amplitude gain, > 0 [-].
+    cpg_scalar refractory_s; ///< Minimum time between heel strikes, >= 0 [s].
+    cpg_scalar min_swing_s;  ///< Minimum time a foot is off the ground before its touchdown counts,
+                             ///< >= 0 [s].
     cpg_scalar meas_ratio_max; ///< Clamp of pi/T_step relative to omega_hat, 0 (off) or > 1 [-].
     cpg_scalar omega_min;      ///< Lower clamp of pi/T_step, > 0 [rad/s].
     cpg_scalar omega_max;      ///< Upper clamp of pi/T_step, > omega_min [rad/s].
@@ -85,15 +86,16 @@ typedef struct cpg_gait_event
 /// The network. Read the documented fields only.
 typedef struct cpg_gait
 {
-    cpg_osc osc[CPG_JOINT_COUNT]; ///< One oscillator per joint (cpg_joint order).
-    cpg_scalar omega_hat;         ///< Shared frequency estimate [rad/s].
-    cpg_scalar t_since_strike;    ///< Time since the last heel strike [s].
-    cpg_scalar time;              ///< Time since init [s].
-    int stance_leg;               ///< Leg of the last heel strike (cpg_leg), or CPG_LEG_NONE.
-    uint32_t steps;               ///< Heel strikes so far [-].
-    bool contact_prev[CPG_LEG_COUNT]; ///< Contact booleans of the previous tick.
-    cpg_scalar air_time[CPG_LEG_COUNT]; ///< Time each foot has been off the ground, counted up to min_swing_s [s].
-    cpg_gait_def def;             ///< Copy of the def.
+    cpg_osc osc[CPG_JOINT_COUNT];       ///< One oscillator per joint (cpg_joint order).
+    cpg_scalar omega_hat;               ///< Shared frequency estimate [rad/s].
+    cpg_scalar t_since_strike;          ///< Time since the last heel strike [s].
+    cpg_scalar time;                    ///< Time since init [s].
+    int stance_leg;                     ///< Leg of the last heel strike (cpg_leg), or CPG_LEG_NONE.
+    uint32_t steps;                     ///< Heel strikes so far [-].
+    bool contact_prev[CPG_LEG_COUNT];   ///< Contact booleans of the previous tick.
+    cpg_scalar air_time[CPG_LEG_COUNT]; ///< Time each foot has been off the ground, counted up to
+                                        ///< min_swing_s [s].
+    cpg_gait_def def;                   ///< Copy of the def.
 } cpg_gait;
 
 /// Defaults as in the table above.

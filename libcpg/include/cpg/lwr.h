@@ -56,13 +56,13 @@ typedef enum cpg_kernel
 /// Parameters of one regressor. Start from cpg_lwr_default_def().
 typedef struct cpg_lwr_def
 {
-    int n_basis;        ///< Number of kernels, 2..CPG_LWR_MAX_BASIS [-].
-    cpg_kernel kernel;  ///< Kernel shape.
-    cpg_scalar h;       ///< Kernel width parameter, > 0 [-] or [1/rad^2].
-    cpg_scalar psi_min; ///< Activations below this are not learned from, in (0, 1) [-].
-    bool learn;         ///< Keep P_k so the regressor can learn (RLS and batch).
-    cpg_scalar lambda;  ///< RLS forgetting factor, in (0, 1] [-].
-    cpg_scalar p0;      ///< Initial (and maximum) diagonal of P_k, > 0 [-].
+    int n_basis;              ///< Number of kernels, 2..CPG_LWR_MAX_BASIS [-].
+    cpg_kernel kernel;        ///< Kernel shape.
+    cpg_scalar h;             ///< Kernel width parameter, > 0 [-] or [1/rad^2].
+    cpg_scalar psi_min;       ///< Activations below this are not learned from, in (0, 1) [-].
+    bool learn;               ///< Keep P_k so the regressor can learn (RLS and batch).
+    cpg_scalar lambda;        ///< RLS forgetting factor, in (0, 1] [-].
+    cpg_scalar p0;            ///< Initial (and maximum) diagonal of P_k, > 0 [-].
     uint32_t internal_cookie; ///< Set by cpg_lwr_default_def(); do not touch.
 } cpg_lwr_def;
 
@@ -78,7 +78,8 @@ typedef struct cpg_lwr
     cpg_scalar *P;        ///< P_k = [[P[3k], P[3k+1]], [P[3k+1], P[3k+2]]] (3 N), or NULL [-].
     uint32_t n_updates;   ///< Kernel updates performed by RLS [-].
     uint32_t n_skipped;   ///< Kernel updates skipped (psi < psi_min, or bad numerics) [-].
-    uint32_t n_saturated; ///< Fixed point: updates skipped and batch kernels clamped at the range (always 0 in float) [-].
+    uint32_t n_saturated; ///< Fixed point: updates skipped and batch kernels clamped at the range
+                          ///< (always 0 in float) [-].
     cpg_lwr_def def;      ///< Copy of the def.
 } cpg_lwr;
 
@@ -92,15 +93,15 @@ typedef struct cpg_lwr
 /// cpg_lwr_predict / cpg_lwr_update at that phase.
 typedef struct cpg_lwr_basis
 {
-    cpg_scalar phi_in;  ///< Phase given to cpg_lwr_basis_eval [rad].
-    cpg_scalar cphi;    ///< cos of the wrapped phase [-].
-    cpg_scalar sphi;    ///< sin of the wrapped phase [-].
-    cpg_scalar den;     ///< Sum of the window's activations [-].
-    int k0;             ///< First kernel of the window [-].
-    int n_win;          ///< Kernels in the window [-].
-    int n_basis;        ///< Kernel count it was computed for [-].
-    cpg_scalar h;       ///< Kernel width it was computed for [-].
-    int kernel;         ///< Kernel shape it was computed for (cpg_kernel).
+    cpg_scalar phi_in;                  ///< Phase given to cpg_lwr_basis_eval [rad].
+    cpg_scalar cphi;                    ///< cos of the wrapped phase [-].
+    cpg_scalar sphi;                    ///< sin of the wrapped phase [-].
+    cpg_scalar den;                     ///< Sum of the window's activations [-].
+    int k0;                             ///< First kernel of the window [-].
+    int n_win;                          ///< Kernels in the window [-].
+    int n_basis;                        ///< Kernel count it was computed for [-].
+    cpg_scalar h;                       ///< Kernel width it was computed for [-].
+    int kernel;                         ///< Kernel shape it was computed for (cpg_kernel).
     cpg_scalar psi[CPG_LWR_MAX_WINDOW]; ///< Activations of the window (n_win) [-].
 } cpg_lwr_basis;
 
@@ -144,8 +145,7 @@ CPG_API cpg_status cpg_lwr_activations(const cpg_lwr *lwr, cpg_scalar phi, cpg_s
 /// Forcing term f(phi, r), eq (6).
 /// @param[in] phi phase [rad]  @param[in] r amplitude [-]  @param[out] f [rad]
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC.
-CPG_API cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r,
-                                   cpg_scalar *f);
+CPG_API cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f);
 /// One incremental RLS update of every kernel active at phi, eq (9) with psi.
 /// @param[in] target forcing-term target [rad]
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STATE (learn off), CPG_ERR_NUMERIC.

@@ -31,11 +31,11 @@
 /// Parameters of one phase oscillator. Start from cpg_osc_default_def().
 typedef struct cpg_osc_def
 {
-    cpg_scalar omega; ///< Initial natural frequency, > 0 [rad/s].
-    cpg_scalar r0;    ///< Relative amplitude the amplitude r converges to, >= 0 [-].
-    cpg_scalar mu;    ///< Amplitude convergence gain, > 0 [-].
-    cpg_scalar phi0;  ///< Initial phase, wrapped into [0, 2pi) [rad].
-    cpg_scalar r_init;///< Initial amplitude r(0), >= 0 [-].
+    cpg_scalar omega;         ///< Initial natural frequency, > 0 [rad/s].
+    cpg_scalar r0;            ///< Relative amplitude the amplitude r converges to, >= 0 [-].
+    cpg_scalar mu;            ///< Amplitude convergence gain, > 0 [-].
+    cpg_scalar phi0;          ///< Initial phase, wrapped into [0, 2pi) [rad].
+    cpg_scalar r_init;        ///< Initial amplitude r(0), >= 0 [-].
     uint32_t internal_cookie; ///< Set by cpg_osc_default_def(); do not touch.
 } cpg_osc_def;
 
@@ -50,7 +50,7 @@ typedef struct cpg_osc
 #if defined(CPG_FIXED_POINT)
     uint32_t phi_sub; ///< Phase below one LSB, carried between steps [2^-32 rad].
 #endif
-    cpg_osc_def def;  ///< Copy of the def (for reset).
+    cpg_osc_def def; ///< Copy of the def (for reset).
 } cpg_osc;
 
 /// Default parameters (omega = 2pi/1.17 s, r0 = 1, mu = 1, phi0 = 0).

@@ -19,19 +19,19 @@
 /// Gains of one joint. Start from cpg_pd_default_def().
 typedef struct cpg_pd_def
 {
-    cpg_scalar kp;      ///< Position gain, >= 0 [N m/rad].
-    cpg_scalar kd;      ///< Velocity gain, >= 0 [N m s/rad].
-    cpg_scalar tau_max; ///< Torque limit, > 0 [N m].
+    cpg_scalar kp;            ///< Position gain, >= 0 [N m/rad].
+    cpg_scalar kd;            ///< Velocity gain, >= 0 [N m s/rad].
+    cpg_scalar tau_max;       ///< Torque limit, > 0 [N m].
     uint32_t internal_cookie; ///< Set by cpg_pd_default_def(); do not touch.
 } cpg_pd_def;
 
 /// One joint's tracker with its statistics.
 typedef struct cpg_pd
 {
-    cpg_scalar tau;        ///< Last torque command [N m].
-    cpg_scalar tau_peak;   ///< Largest |torque| requested before the clamp [N m].
-    uint32_t n_saturated;  ///< Ticks in which the limit was hit [-].
-    cpg_pd_def def;        ///< Copy of the def.
+    cpg_scalar tau;       ///< Last torque command [N m].
+    cpg_scalar tau_peak;  ///< Largest |torque| requested before the clamp [N m].
+    uint32_t n_saturated; ///< Ticks in which the limit was hit [-].
+    cpg_pd_def def;       ///< Copy of the def.
 } cpg_pd;
 
 /// Defaults: the paper's hip gains (kp 8, kd 0.05), tau_max 3.

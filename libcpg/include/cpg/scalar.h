@@ -46,7 +46,7 @@ typedef float cpg_scalar;
 /// Smallest value, symmetric to CPG_SCALAR_MAX (so negation never overflows) [-].
 #define CPG_SCALAR_MIN (-INT32_MAX)
 /// Literal: CPG_S(0.5) is the nearest Q16.16 value (a compile-time constant).
-#define CPG_S(x) ((cpg_scalar)((x) * 65536.0 + ((x) >= 0 ? 0.5 : -0.5)))
+#define CPG_S(x) ((cpg_scalar)((x)*65536.0 + ((x) >= 0 ? 0.5 : -0.5)))
 
 /* Saturation is never silent wrapping: results beyond the range clamp to
  * CPG_SCALAR_MAX / CPG_SCALAR_MIN, and cpg_is_saturated() tells the modules,
@@ -64,8 +64,7 @@ static inline bool cpg_is_saturated(cpg_scalar a)
 {
     return a == CPG_SCALAR_MAX || a == CPG_SCALAR_MIN;
 }
-#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) &&                         \
-    !defined(CPG_SCALAR_SPLIT_MULDIV)
+#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && !defined(CPG_SCALAR_SPLIT_MULDIV)
 /* Cores without a 32x32->64 multiply or a divide instruction (Cortex-M0/M0+/
  * M23): the exact sums, products and quotients from 32-bit operations, instead
  * of the generic 64-bit library routines (__aeabi_lmul, __aeabi_ldivmod). Same
