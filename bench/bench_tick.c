@@ -156,7 +156,8 @@ static void bench_tick(int n_basis, bool learn, double target)
             die("tick", s);
         sink = cpg_to_float(out.torque[0]);
     }
-    record(learn ? "controller tick, 4 joints, learning on" : "controller tick, 4 joints, learning off",
+    record(learn ? "controller tick, 4 joints, learning on"
+                 : "controller tick, 4 joints, learning off",
            n_basis, t, target);
 }
 
@@ -275,8 +276,9 @@ int main(int argc, char **argv)
     const char *build = cpg_is_fixed_point() ? "Q16.16" : "float";
     if (json)
     {
-        printf("{\"build\": \"%s\", \"unit\": \"ns\", \"runs\": %d, \"iters\": %ld, \"results\": [\n",
-               build, runs, iters);
+        printf(
+            "{\"build\": \"%s\", \"unit\": \"ns\", \"runs\": %d, \"iters\": %ld, \"results\": [\n",
+            build, runs, iters);
         for (int i = 0; i < n_results; ++i)
         {
             const result *r = &results[i];
@@ -284,7 +286,8 @@ int main(int argc, char **argv)
             if (r->target_ns > 0)
             {
                 snprintf(target, sizeof target, "%.0f", r->target_ns);
-                snprintf(meets, sizeof meets, "%s", r->median_ns <= r->target_ns ? "true" : "false");
+                snprintf(meets, sizeof meets, "%s",
+                         r->median_ns <= r->target_ns ? "true" : "false");
             }
             printf("  {\"name\": \"%s\", \"n_basis\": %d, \"median_ns\": %.1f, \"min_ns\": %.1f, "
                    "\"target_ns\": %s, \"meets_target\": %s}%s\n",
@@ -302,8 +305,8 @@ int main(int argc, char **argv)
         const result *r = &results[i];
         char target[32] = "-";
         if (r->target_ns > 0)
-            snprintf(target, sizeof target, "%s%.0f", r->median_ns <= r->target_ns ? "<= " : "MISS ",
-                     r->target_ns);
+            snprintf(target, sizeof target, "%s%.0f",
+                     r->median_ns <= r->target_ns ? "<= " : "MISS ", r->target_ns);
         printf("%-66s %4d %10.1f %10.1f %10s\n", r->name, r->n_basis, r->median_ns, r->min_ns,
                target);
     }

@@ -16,8 +16,8 @@
 /* dt = 1/1024 s is exact in float and Q16.16, so time and phase grids agree in
  * both builds; 1198 samples make the period 1.16992 s, the paper's 1.17 s to
  * 0.007 %. */
-#define CPG_DEMO_DT (1.0 / 1024.0)                 /* [s] */
-#define CPG_DEMO_SAMPLES 1198                      /* one period [-] */
+#define CPG_DEMO_DT (1.0 / 1024.0)                       /* [s] */
+#define CPG_DEMO_SAMPLES 1198                            /* one period [-] */
 #define CPG_DEMO_PERIOD (CPG_DEMO_SAMPLES * CPG_DEMO_DT) /* [s] */
 #define CPG_DEMO_HARMONICS 4
 
@@ -90,8 +90,7 @@ static inline cpg_status cpg_demo_teach(cpg_lwr *lwr, cpg_dmp_def dd, int type, 
         return s;
     *z_start = teacher.z; /* after whole periods: phase 0 again */
     if (rls_passes == 0)
-        return cpg_lwr_fit_batch(lwr, cpg_demo_phi, cpg_demo_r, cpg_demo_target,
-                                 CPG_DEMO_SAMPLES);
+        return cpg_lwr_fit_batch(lwr, cpg_demo_phi, cpg_demo_r, cpg_demo_target, CPG_DEMO_SAMPLES);
     for (int p = 0; p < rls_passes && s == CPG_OK; ++p)
         for (int n = 0; n < CPG_DEMO_SAMPLES && s == CPG_OK; ++n)
             s = cpg_lwr_update(lwr, cpg_demo_phi[n], cpg_demo_r[n], cpg_demo_target[n]);

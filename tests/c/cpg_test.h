@@ -54,7 +54,8 @@ void cpg_assert_failed(const char *cond, const char *file, int line)
         double cpg_a_ = (double)(a), cpg_b_ = (double)(b), cpg_t_ = (double)(tol);                 \
         if (!(fabs(cpg_a_ - cpg_b_) <= cpg_t_))                                                    \
         {                                                                                          \
-            fprintf(stderr, "%s:%d: CPG_ENSURE_NEAR(%s, %s, %s) failed: %.9g vs %.9g, diff %.3g\n", \
+            fprintf(stderr,                                                                        \
+                    "%s:%d: CPG_ENSURE_NEAR(%s, %s, %s) failed: %.9g vs %.9g, diff %.3g\n",        \
                     __FILE__, __LINE__, #a, #b, #tol, cpg_a_, cpg_b_, fabs(cpg_a_ - cpg_b_));      \
             return 1;                                                                              \
         }                                                                                          \

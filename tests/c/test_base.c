@@ -62,10 +62,25 @@ static int test_base_conversion(void)
 static int test_base_wrap(void)
 {
     const double P = D(CPG_TWO_PI);
-    const double v[] = {0.0,    1.0,     6.2831,   6.2832, 6.283185307179586, -1e-3, -6.3,
-                        12.566, 100.0,   -100.0,   1234.5, -9876.5,           20000.0,
+    const double v[] = {
+        0.0,
+        1.0,
+        6.2831,
+        6.2832,
+        6.283185307179586,
+        -1e-3,
+        -6.3,
+        12.566,
+        100.0,
+        -100.0,
+        1234.5,
+        -9876.5,
+        20000.0,
 #if !defined(CPG_FIXED_POINT)
-                        1e6,    -1e6,    3e9,      -7e12
+        1e6,
+        -1e6,
+        3e9,
+        -7e12
 #endif
     };
     for (size_t i = 0; i < sizeof v / sizeof v[0]; ++i)

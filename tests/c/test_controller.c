@@ -247,7 +247,8 @@ static void take(const cpg_controller *c)
 }
 static int same(const cpg_controller *c)
 {
-    return memcmp(snap, c, sizeof *c) == 0 && memcmp(snap + sizeof *c, storage, sizeof storage) == 0;
+    return memcmp(snap, c, sizeof *c) == 0 &&
+           memcmp(snap + sizeof *c, storage, sizeof storage) == 0;
 }
 #define ENSURE_CTL_UNCHANGED(call, st)                                                             \
     do                                                                                             \
@@ -305,7 +306,8 @@ static int test_controller_bad_sensors(void)
     ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(0.0), &out), CPG_ERR_ARG);
     CPG_ENSURE(zero_torques(&out));
     ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(-DT), &out), CPG_ERR_ARG);
-    ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(0.021), &out), CPG_ERR_ARG); /* > dt_max */
+    ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, S(0.021), &out),
+                         CPG_ERR_ARG); /* > dt_max */
 #if CPG_TEST_HAS_NAN
     ENSURE_CTL_UNCHANGED(cpg_controller_tick(&ctl, &in, cpg_test_nan(), &out), CPG_ERR_NUMERIC);
 #endif
@@ -359,20 +361,48 @@ static int test_controller_bad_defs(void)
         bad = d;
         switch (k)
         {
-        case 0: bad.sign[CPG_TYPE_HIP] = S(0.5); break;
-        case 1: bad.sign[CPG_TYPE_KNEE] = S(0.0); break;
-        case 2: bad.startup_leg = 2; break;
-        case 3: bad.startup_duration = S(-0.1); break;
-        case 4: bad.startup_timeout = S(-1.0); break;
-        case 5: bad.q_limit = S(0.0); break;
-        case 6: bad.dt_max = S(0.0); break;
-        case 7: bad.lwr.n_basis = 1; break;
-        case 8: bad.lwr.h = S(-1.0); break;
-        case 9: bad.gait.K = S(2.0); break;
-        case 10: bad.pd[CPG_TYPE_KNEE].kp = S(-6.0); break;
-        case 11: bad.dmp[CPG_TYPE_HIP].alpha_z = S(0.0); break;
-        case 12: bad.dmp[CPG_TYPE_KNEE].target = (cpg_dmp_target)9; break;
-        default: bad.gait.internal_cookie = 0; break;
+        case 0:
+            bad.sign[CPG_TYPE_HIP] = S(0.5);
+            break;
+        case 1:
+            bad.sign[CPG_TYPE_KNEE] = S(0.0);
+            break;
+        case 2:
+            bad.startup_leg = 2;
+            break;
+        case 3:
+            bad.startup_duration = S(-0.1);
+            break;
+        case 4:
+            bad.startup_timeout = S(-1.0);
+            break;
+        case 5:
+            bad.q_limit = S(0.0);
+            break;
+        case 6:
+            bad.dt_max = S(0.0);
+            break;
+        case 7:
+            bad.lwr.n_basis = 1;
+            break;
+        case 8:
+            bad.lwr.h = S(-1.0);
+            break;
+        case 9:
+            bad.gait.K = S(2.0);
+            break;
+        case 10:
+            bad.pd[CPG_TYPE_KNEE].kp = S(-6.0);
+            break;
+        case 11:
+            bad.dmp[CPG_TYPE_HIP].alpha_z = S(0.0);
+            break;
+        case 12:
+            bad.dmp[CPG_TYPE_KNEE].target = (cpg_dmp_target)9;
+            break;
+        default:
+            bad.gait.internal_cookie = 0;
+            break;
         }
         take(&ctl);
         cpg_status s = cpg_controller_init(&ctl, &bad, storage, len);
@@ -383,8 +413,9 @@ static int test_controller_bad_defs(void)
             return 1;
         }
     }
-    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &d, storage, CPG_CONTROLLER_STORAGE_LEN(NB, 0) - 1),
-                         CPG_ERR_STORAGE);
+    ENSURE_CTL_UNCHANGED(
+        cpg_controller_init(&ctl, &d, storage, CPG_CONTROLLER_STORAGE_LEN(NB, 0) - 1),
+        CPG_ERR_STORAGE);
 #if CPG_TEST_HAS_NAN
     static cpg_scalar w_nan[2 * NB];
     memcpy(w_nan, w_fit[0], sizeof w_nan);
@@ -401,8 +432,7 @@ static int test_controller_bad_defs(void)
     a0 = cpg_test_asserts;
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(NULL, CPG_TYPE_HIP, w_fit[0], 2 * NB),
                          CPG_ERR_ARG);
-    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, NULL, 2 * NB),
-                         CPG_ERR_ARG);
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, NULL, 2 * NB), CPG_ERR_ARG);
     CPG_ENSURE(cpg_test_asserts == a0 + 2);
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, 2, w_fit[0], 2 * NB), CPG_ERR_ARG);
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, -1, w_fit[0], 2 * NB), CPG_ERR_ARG);
@@ -593,9 +623,9 @@ static int run_hash(bool learn, uint64_t *hash)
     }
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
-        const cpg_scalar v[8] = {ctl.dmp[j].y, ctl.dmp[j].z, ctl.dmp[j].ydot, ctl.dmp[j].f,
-                                 ctl.gait.osc[j].phi, ctl.gait.osc[j].r, ctl.pd[j].tau,
-                                 ctl.pd[j].tau_peak};
+        const cpg_scalar v[8] = {ctl.dmp[j].y,  ctl.dmp[j].z,        ctl.dmp[j].ydot,
+                                 ctl.dmp[j].f,  ctl.gait.osc[j].phi, ctl.gait.osc[j].r,
+                                 ctl.pd[j].tau, ctl.pd[j].tau_peak};
         h = fnv(h, v, sizeof v);
         h = fnv(h, &ctl.pd[j].n_saturated, sizeof ctl.pd[j].n_saturated);
     }

@@ -242,7 +242,8 @@ static int test_dmp_time_scaling(void)
         }
     }
     printf("     omega 5 vs 10 rad/s: max |dy| = %.3g rad, max |ydot10 - 2 ydot5| = %.3g of "
-           "max |ydot10| = %.3g rad/s\n", max_dy, max_rel_v, max_v);
+           "max |ydot10| = %.3g rad/s\n",
+           max_dy, max_rel_v, max_v);
     CPG_ENSURE_NEAR(max_dy, 0.0, 2e-3);
     /* ydot = omega (z + f): z relaxes at alpha_z = 25 per radian of phase, so
      * its Euler error is first order in alpha_z dphi; the two runs may differ
@@ -288,7 +289,8 @@ static int test_dmp_amplitude_offset(void)
     double rms1, max1, rms2, max2;
     demo_error(type, y_r1 + NS, mean, 1.0, &rms1, &max1);
     demo_error(type, ybuf + NS, y_m, r0, &rms2, &max2);
-    printf("     r = 1: max %.3g rad; r0 = 0.7, y_m = 0.35: max %.3g rad from y_m + r0 (demo - mean)\n",
+    printf("     r = 1: max %.3g rad; r0 = 0.7, y_m = 0.35: max %.3g rad from y_m + r0 (demo - "
+           "mean)\n",
            max1, max2);
     for (int i = NS; i < 2 * NS; ++i)
         CPG_ENSURE_NEAR(D(ybuf[i]) - y_m, r0 * (D(y_r1[i]) - mean), 1e-5 + TOL_CYCLE);
@@ -411,8 +413,8 @@ static int test_dmp_bad_inputs(void)
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_step(&dmp, &osc, S(-0.001)), CPG_ERR_ARG);
     CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_teach(NULL, S(0), S(0), S(5), S(CPG_DEMO_DT), &f),
                                 CPG_ERR_ARG);
-    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), S(CPG_DEMO_DT), NULL),
-                                CPG_ERR_ARG);
+    CPG_ENSURE_PROGRAMMER_ERROR(
+        &dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), S(CPG_DEMO_DT), NULL), CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(0), S(CPG_DEMO_DT), &f),
                          CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(-5), S(CPG_DEMO_DT), &f),
@@ -420,10 +422,10 @@ static int test_dmp_bad_inputs(void)
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), S(0.0), &f), CPG_ERR_ARG);
     CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_set_state(NULL, S(0), S(0)), CPG_ERR_ARG);
     CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_set_offset(NULL, S(0)), CPG_ERR_ARG);
-    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_run(NULL, &osc, S(CPG_DEMO_DT), 5, ybuf, NULL, NULL),
-                                CPG_ERR_ARG);
-    CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_run(&dmp, NULL, S(CPG_DEMO_DT), 5, ybuf, NULL, NULL),
-                                CPG_ERR_ARG);
+    CPG_ENSURE_PROGRAMMER_ERROR(
+        &dmp, sz, cpg_dmp_run(NULL, &osc, S(CPG_DEMO_DT), 5, ybuf, NULL, NULL), CPG_ERR_ARG);
+    CPG_ENSURE_PROGRAMMER_ERROR(
+        &dmp, sz, cpg_dmp_run(&dmp, NULL, S(CPG_DEMO_DT), 5, ybuf, NULL, NULL), CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&osc, sizeof osc, cpg_dmp_run(&dmp, &osc, S(0.0), 5, ybuf, NULL, NULL),
                          CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_run(&dmp, &osc, S(-1.0), 5, ybuf, NULL, NULL),
@@ -447,8 +449,7 @@ static int test_dmp_bad_inputs(void)
                          CPG_ERR_NUMERIC);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), nan, S(CPG_DEMO_DT), &f),
                          CPG_ERR_NUMERIC);
-    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), inf, &f),
-                         CPG_ERR_NUMERIC);
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), inf, &f), CPG_ERR_NUMERIC);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_set_state(&dmp, nan, S(0)), CPG_ERR_NUMERIC);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_set_state(&dmp, S(0), inf), CPG_ERR_NUMERIC);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_set_offset(&dmp, nan), CPG_ERR_NUMERIC);

@@ -62,7 +62,7 @@ static int walk(cpg_gait *g, const int *ticks, int n_steps, int first_leg, bool 
             c[strike] = true;
             for (int b = 0; b < bounces; ++b)
                 if (k == 3 * b + 1 || k == 3 * b + 2)
-                    c[strike] = false; /* off for 2 ticks, then back on */
+                    c[strike] = false;    /* off for 2 ticks, then back on */
             c[other] = i > 0 && k < lift; /* starts in single support */
             cpg_gait_event ev;
             CPG_ENSURE_OK(cpg_gait_step(g, c, S(DT), &ev));
@@ -181,7 +181,8 @@ static int test_gait_eq19_convergence(void)
     for (int i = 1; i < 9; ++i)
         CPG_ENSURE_NEAR(fixed[i], fixed[0], 2.0 * TOL_OMEGA);
     printf("     fixed point %.6f rad/s = pi / %.4f s for K in {0.2, 0.5, 0.8}, omega0 in "
-           "{4.78, 4.19, 12}\n", fixed[0], T_TICKS * DT);
+           "{4.78, 4.19, 12}\n",
+           fixed[0], T_TICKS * DT);
     return 0;
 }
 
@@ -335,11 +336,11 @@ static int test_gait_clamps(void)
     {
         double ratio, t_step, expect;
     } cases[] = {
-        {2.0, 0.15, 2.0 * 4.78},  /* pi/0.15 = 20.9 > 9.56 */
-        {2.0, 3.0, 4.78 / 2.0},   /* pi/3 = 1.05 < 2.39: a missed strike */
+        {2.0, 0.15, 2.0 * 4.78}, /* pi/0.15 = 20.9 > 9.56 */
+        {2.0, 3.0, 4.78 / 2.0},  /* pi/3 = 1.05 < 2.39: a missed strike */
         {2.0, 0.5, 3.141592653589793 / 0.5},
-        {0.0, 0.05, 40.0},        /* pi/0.05 = 62.8 > omega_max */
-        {0.0, 5.0, 1.0},          /* pi/5 = 0.63 < omega_min */
+        {0.0, 0.05, 40.0}, /* pi/0.05 = 62.8 > omega_max */
+        {0.0, 5.0, 1.0},   /* pi/5 = 0.63 < omega_min */
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i)
     {
@@ -493,10 +494,18 @@ static int test_gait_bad_inputs(void)
         cpg_scalar *field;
         double value;
     } range[] = {
-        {&bad.omega0, 0.0},         {&bad.omega0, -4.0},     {&bad.K, -0.1},
-        {&bad.K, 1.5},              {&bad.r0, -1.0},         {&bad.mu, 0.0},
-        {&bad.refractory_s, -0.01}, {&bad.meas_ratio_max, 0.5}, {&bad.meas_ratio_max, 1.0},
-        {&bad.meas_ratio_max, -2.0}, {&bad.omega_min, 0.0},  {&bad.omega_max, 1.0},
+        {&bad.omega0, 0.0},
+        {&bad.omega0, -4.0},
+        {&bad.K, -0.1},
+        {&bad.K, 1.5},
+        {&bad.r0, -1.0},
+        {&bad.mu, 0.0},
+        {&bad.refractory_s, -0.01},
+        {&bad.meas_ratio_max, 0.5},
+        {&bad.meas_ratio_max, 1.0},
+        {&bad.meas_ratio_max, -2.0},
+        {&bad.omega_min, 0.0},
+        {&bad.omega_max, 1.0},
     };
     for (size_t i = 0; i < sizeof range / sizeof range[0]; ++i)
     {
@@ -517,8 +526,9 @@ static int test_gait_bad_inputs(void)
     cpg_gait_reset(NULL); /* must not crash */
 #if CPG_TEST_HAS_NAN
     const cpg_scalar nan = cpg_test_nan(), inf = cpg_test_inf();
-    cpg_scalar *fields[] = {&bad.omega0, &bad.K, &bad.r0, &bad.mu, &bad.refractory_s,
-                            &bad.meas_ratio_max, &bad.omega_min, &bad.omega_max};
+    cpg_scalar *fields[] = {
+        &bad.omega0,         &bad.K,         &bad.r0,       &bad.mu, &bad.refractory_s,
+        &bad.meas_ratio_max, &bad.omega_min, &bad.omega_max};
     for (size_t i = 0; i < sizeof fields / sizeof fields[0]; ++i)
     {
         bad = d;

@@ -94,8 +94,8 @@ static int test_osc_amplitude_convergence(void)
 static int test_osc_coupled_phase_fixed_point(void)
 {
     const double w1 = 5.0, w2 = 8.0, K1 = 2.0, K2 = 3.0, dt = D(S(0.001)); /* representable */
-    const double psi_star = (w2 - w1) / (K1 + K2);             /* 0.6 rad */
-    const double omega_star = (K2 * w1 + K1 * w2) / (K1 + K2); /* 6.2 rad/s */
+    const double psi_star = (w2 - w1) / (K1 + K2);                         /* 0.6 rad */
+    const double omega_star = (K2 * w1 + K1 * w2) / (K1 + K2);             /* 6.2 rad/s */
     cpg_osc_def d = cpg_osc_default_def();
     cpg_osc o1, o2;
     d.omega = S(w1);
@@ -109,8 +109,8 @@ static int test_osc_coupled_phase_fixed_point(void)
     for (int i = 0; i < n; ++i)
     {
         psi = cpg_test_wrap_pi(D(o2.phi) - D(o1.phi));
-        CPG_ENSURE_OK(cpg_osc_set_omega(&o1, S(w1 + K1 * psi)));  /* (10) */
-        CPG_ENSURE_OK(cpg_osc_set_omega(&o2, S(w2 - K2 * psi)));  /* (11) */
+        CPG_ENSURE_OK(cpg_osc_set_omega(&o1, S(w1 + K1 * psi))); /* (10) */
+        CPG_ENSURE_OK(cpg_osc_set_omega(&o2, S(w2 - K2 * psi))); /* (11) */
         double before = D(o1.phi);
         CPG_ENSURE_OK(cpg_osc_step(&o1, S(dt)));
         CPG_ENSURE_OK(cpg_osc_step(&o2, S(dt)));
@@ -149,7 +149,7 @@ static int test_osc_frequency_coupling(void)
         psi = cpg_test_wrap_pi(D(o2.phi) - D(o1.phi));
         CPG_ENSURE_OK(cpg_osc_set_omega(&o1, S(w1 + K1 * psi))); /* (15) */
         CPG_ENSURE_OK(cpg_osc_set_omega(&o2, S(w2 - K2 * psi))); /* (17) */
-        w1 += dt * K * (w2 - w1);                                  /* (16), corrected */
+        w1 += dt * K * (w2 - w1);                                /* (16), corrected */
         CPG_ENSURE_OK(cpg_osc_step(&o1, S(dt)));
         CPG_ENSURE_OK(cpg_osc_step(&o2, S(dt)));
     }
@@ -239,8 +239,8 @@ static int test_osc_bad_inputs(void)
     cpg_osc_reset(NULL); /* must not crash */
 
     cpg_scalar out = S(123.0);
-    CPG_ENSURE_PROGRAMMER_ERROR(&out, sizeof out, cpg_osc_update_omega(S(5.0), S(8.0), S(0.5), NULL),
-                                CPG_ERR_ARG);
+    CPG_ENSURE_PROGRAMMER_ERROR(&out, sizeof out,
+                                cpg_osc_update_omega(S(5.0), S(8.0), S(0.5), NULL), CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&out, sizeof out, cpg_osc_update_omega(S(5.0), S(8.0), S(-0.1), &out),
                          CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&out, sizeof out, cpg_osc_update_omega(S(5.0), S(8.0), S(1.1), &out),

@@ -10,10 +10,10 @@
 
 #define LSB (1.0 / 65536.0)
 #if defined(CPG_FIXED_POINT)
-#define TOL_TRIG (1.0 * LSB)     /* sin, cos: <= 1 LSB for |x| <= 8 pi */
-#define TOL_EXP_NEG (1.0 * LSB)  /* exp, x <= 0 */
-#define REL_EXP_POS 4e-6         /* exp, x > 0: relative, plus 1 LSB */
-#define TOL_SQRT (0.5 * LSB)     /* correctly rounded */
+#define TOL_TRIG (1.0 * LSB)    /* sin, cos: <= 1 LSB for |x| <= 8 pi */
+#define TOL_EXP_NEG (1.0 * LSB) /* exp, x <= 0 */
+#define REL_EXP_POS 4e-6        /* exp, x > 0: relative, plus 1 LSB */
+#define TOL_SQRT (0.5 * LSB)    /* correctly rounded */
 #define TOL_LOG (1.0 * LSB)
 #define TOL_ACOS (2.0 * LSB)
 #else
@@ -112,7 +112,8 @@ static int test_scalar_fixed_arithmetic(void)
         r = r * 1664525u + 1013904223u;
         const int32_t b = (int32_t)(r >> 6) - (1 << 25);
         const double p = floor((double)a * (double)b / 65536.0 + 0.5);
-        const double want = p > 2147483647.0 ? 2147483647.0 : (p < -2147483647.0 ? -2147483647.0 : p);
+        const double want =
+            p > 2147483647.0 ? 2147483647.0 : (p < -2147483647.0 ? -2147483647.0 : p);
         CPG_ENSURE((double)cpg_mul(a, b) == want);
         if (b != 0)
         {
