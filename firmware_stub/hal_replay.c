@@ -14,8 +14,8 @@
 #include <stdlib.h>
 #endif
 
-static uint32_t hal_pos;    /* next replay sample */
-static bool hal_stopped;    /* safe stop latched */
+static uint32_t hal_pos; /* next replay sample */
+static bool hal_stopped; /* safe stop latched */
 
 #if !defined(FW_HOST)
 /* ARM semihosting call (BKPT 0xAB on M-profile). */

@@ -190,13 +190,15 @@ int main(void)
     SYST_CSR = 0u;
     /* instructions = counts * 40000 / (loop - empty) (the loop is 40000 instructions) */
     const uint32_t per = loop - empty;
-    const uint64_t mean_x10 =
-        fw_ticks ? (fw_count_sum * 400000u) / ((uint64_t)per * fw_ticks) : 0u;
-    uint32_t stats[6] = {fw_ticks, (uint32_t)(mean_x10 / 10u),
+    const uint64_t mean_x10 = fw_ticks ? (fw_count_sum * 400000u) / ((uint64_t)per * fw_ticks) : 0u;
+    uint32_t stats[6] = {fw_ticks,
+                         (uint32_t)(mean_x10 / 10u),
                          (uint32_t)(((uint64_t)fw_count_max * 40000u + per - 1u) / per),
-                         (uint32_t)(40000u / per), per, empty};
-    hal_log_values("STATS ticks insn_mean insn_max insn_per_count loop_counts empty_counts",
-                   stats, 6);
+                         (uint32_t)(40000u / per),
+                         per,
+                         empty};
+    hal_log_values("STATS ticks insn_mean insn_max insn_per_count loop_counts empty_counts", stats,
+                   6);
 #endif
     hal_exit(0);
     return 0;

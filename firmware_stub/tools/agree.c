@@ -127,8 +127,8 @@ static int run_rls(const char *csv)
             worst = fabs(e) > worst ? fabs(e) : worst;
         }
         printf("rls %s rms_deg %.4f max_deg %.4f updates %u skipped %u saturated %u\n",
-               joint == 0 ? "hip" : "knee", sqrt(se / steps) * 180.0 / M_PI,
-               worst * 180.0 / M_PI, lwr.n_updates, lwr.n_skipped, lwr.n_saturated);
+               joint == 0 ? "hip" : "knee", sqrt(se / steps) * 180.0 / M_PI, worst * 180.0 / M_PI,
+               lwr.n_updates, lwr.n_skipped, lwr.n_saturated);
     }
     return 0;
 }

@@ -54,6 +54,7 @@ double fw_demo_eval(const fw_demo *d, int joint, double t)
     const int n = d->n;
     const double p0 = y[(i - 1 + n) % n], p1 = y[i % n], p2 = y[(i + 1) % n], p3 = y[(i + 2) % n];
     /* Catmull-Rom: C1-continuous, passes through the samples */
-    return p1 + 0.5 * s * (p2 - p0 + s * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 +
-                                          s * (3.0 * (p1 - p2) + p3 - p0)));
+    return p1 + 0.5 * s *
+                    (p2 - p0 +
+                     s * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + s * (3.0 * (p1 - p2) + p3 - p0)));
 }

@@ -7,8 +7,8 @@
 
 typedef struct fw_demo
 {
-    int n;                 /* samples per period (the closing duplicate dropped) */
-    double period_s;       /* [s] */
+    int n;                    /* samples per period (the closing duplicate dropped) */
+    double period_s;          /* [s] */
     double hip[FW_DEMO_MAX];  /* [rad], human convention (flexion +) */
     double knee[FW_DEMO_MAX]; /* [rad] */
 } fw_demo;

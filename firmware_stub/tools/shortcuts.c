@@ -26,7 +26,8 @@ static void run(const char *name, const cpg_scalar *w, int n, cpg_scalar h_s)
     if (cpg_lwr_init(&lwr, &d, st, sizeof st / sizeof st[0]) != CPG_OK)
         return;
     (void)cpg_lwr_set_weights(&lwr, w, 2u * (size_t)n);
-    const double h = (double)cpg_to_float(h_s), r = (double)cpg_to_float(cpg_from_float(0.7f)), dc = 2.0 * M_PI / n;
+    const double h = (double)cpg_to_float(h_s), r = (double)cpg_to_float(cpg_from_float(0.7f)),
+                 dc = 2.0 * M_PI / n;
     double e_win = 0.0, e_lib = 0.0, f_max = 0.0;
     for (int i = 0; i < 20000; ++i)
     {
