@@ -1,7 +1,9 @@
 #include "biped.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace cpgsim
 {
@@ -11,6 +13,13 @@ namespace
 constexpr int kLegs = 2;
 // Robot shapes share a negative group index: they never collide with each other.
 constexpr int16 kRobotGroup = -1;
+// Collision boxes (not in Table I; the masses are set separately) [m].
+constexpr double kTorsoHalfWidth = 0.02, kTorsoHalfHeight = 0.005;
+constexpr double kThighHalfWidth = 0.006, kShankHalfWidth = 0.004;
+// Ground from -20 m to +500 m. Above 100 world units per metre a float's resolution at the
+// far end (500 m * 100 * 1.2e-7 = 6 mm of units) exceeds Box2D's linear slop, and far above
+// it the inertias overflow (Box2D aborts on a non-positive inertia).
+constexpr double kGroundBegin = -20.0, kGroundEnd = 500.0, kMaxScale = 100.0;
 
 b2Vec2 down(double angle, double len)
 {
@@ -21,14 +30,22 @@ b2Vec2 down(double angle, double len)
 
 Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
 {
-    if (!(p.scale > 0.0 && std::isfinite(p.scale)))
-        throw std::invalid_argument("biped: scale must be finite and > 0 units/m");
+    if (!(p.scale > 0.0 && p.scale <= kMaxScale))
+        throw std::invalid_argument("biped: scale must be in (0, 100] units/m");
     if (!(p.dt > 0.0 && std::isfinite(p.dt)))
         throw std::invalid_argument("biped: dt must be finite and > 0 s");
     if (!(p.foot_radius > 0.0 && p.foot_radius < 0.5 * p.l_shank))
         throw std::invalid_argument("biped: foot_radius must be in (0, l_shank / 2) m");
     if (p.velocity_iterations < 1 || p.position_iterations < 0)
         throw std::invalid_argument("biped: iterations must be velocity >= 1, position >= 0");
+    // Box2D needs every shape at least its linear slop thick in world units: thinner boxes
+    // abort in its mass computation (area assertion) or collide wrongly.
+    const double thinnest = std::min({2.0 * kShankHalfWidth, 2.0 * kTorsoHalfHeight,
+                                      2.0 * p.foot_radius, p.l_shank - 2.0 * p.foot_radius});
+    if (!(thinnest * p.scale >= static_cast<double>(b2_linearSlop)))
+        throw std::invalid_argument(
+            "biped: scale * thinnest shape (" + std::to_string(thinnest) +
+            " m) must be >= Box2D's linear slop (" + std::to_string(b2_linearSlop) + " units)");
     const double S = p.scale;
     world_ = std::make_unique<b2World>(b2Vec2(0.0f, static_cast<float>(-p.gravity * S)));
     world_->SetAllowSleeping(false);
@@ -39,8 +56,8 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
     b2BodyDef gd;
     ground_ = world_->CreateBody(&gd);
     b2EdgeShape edge;
-    edge.SetTwoSided(b2Vec2(static_cast<float>(-20.0 * S), 0.0f),
-                     b2Vec2(static_cast<float>(500.0 * S), 0.0f));
+    edge.SetTwoSided(b2Vec2(static_cast<float>(kGroundBegin * S), 0.0f),
+                     b2Vec2(static_cast<float>(kGroundEnd * S), 0.0f));
     b2FixtureDef gfd;
     gfd.shape = &edge;
     gfd.friction = static_cast<float>(p.friction);
@@ -55,12 +72,12 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
     const b2Vec2 hip(-foot_rel.x, -foot_rel.y + static_cast<float>(p.foot_radius + p.lift));
     const b2Vec2 knee = hip + down(th, p.l_thigh);
 
-    torso_ = make_link(hip, 0.02, 0.0, false, nullptr);
+    torso_ = make_link(hip, kTorsoHalfWidth, 0.0, false, nullptr);
     for (int leg = 0; leg < kLegs; ++leg)
     {
-        thigh_[leg] = make_link(hip, 0.006, p.l_thigh, false, nullptr);
+        thigh_[leg] = make_link(hip, kThighHalfWidth, p.l_thigh, false, nullptr);
         thigh_[leg]->SetTransform(thigh_[leg]->GetPosition(), static_cast<float>(th));
-        shank_[leg] = make_link(knee, 0.004, p.l_shank, true, &foot_[leg]);
+        shank_[leg] = make_link(knee, kShankHalfWidth, p.l_shank, true, &foot_[leg]);
         shank_[leg]->SetTransform(shank_[leg]->GetPosition(), static_cast<float>(sh));
     }
 
@@ -114,7 +131,7 @@ b2Body *Biped::make_link(b2Vec2 origin_m, double half_w, double len, bool foot, 
     if (len <= 0.0)
     {
         // torso: a small plate centred on the hip
-        box.SetAsBox(static_cast<float>(half_w * S), static_cast<float>(0.005 * S));
+        box.SetAsBox(static_cast<float>(half_w * S), static_cast<float>(kTorsoHalfHeight * S));
     }
     else
     {

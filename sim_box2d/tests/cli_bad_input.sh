@@ -38,6 +38,9 @@ expect 2 --friction nan -- "friction = nan"
 expect 2 --iterations 8,3x -- "--iterations V,P"
 expect 2 --iterations 0,3 -- "iterations must be"
 expect 2 --torso loose -- "--torso locked|free"
+expect 2 --scale 0.01 -- "linear slop"                 # Box2D would abort (area assertion)
+expect 2 --scale 1e30 -- "scale must be in (0, 100]"   # Box2D would abort (inertia assertion)
+expect 2 --foot-radius 0.0999 -- "linear slop"
 expect 1 --model /nonexistent/m.cpgmodel -- "cannot open model '/nonexistent/m.cpgmodel'"
 expect 1 --model "$TMP/corrupt.cpgmodel" -- "first line must be 'libcpg-model 1'"
 expect 1 --model "$TMP/cut.cpgmodel" -- "cut.cpgmodel': joint hip has 2 weights, expected 50"

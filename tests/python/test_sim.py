@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 sim = pytest.importorskip("cpg.sim", reason="cpg._sim not built (needs libbox2d-dev)")
 
@@ -163,3 +165,27 @@ def test_pendulum_estimate_is_eq21_with_the_corrected_ratio():
     expected = 5.370 * math.sqrt(0.86 / 0.4)
     assert sim.PENDULUM_OMEGA == pytest.approx(expected, abs=5e-4)
     assert sim.Sim(demo=DEMO, log=False).summary()["omega_pendulum"] == sim.PENDULUM_OMEGA
+
+
+_FLOAT_OPTIONS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "tau_max",
+                  "refractory_s", "startup_duration", "startup_knee_lift", "startup_timeout",
+                  "init_hip", "init_knee", "init_noise", "torso_mass", "thigh_com", "foot_radius",
+                  "friction", "scale", "dt", "fall_hip_height")
+_EXTREMES = st.sampled_from([0.0, -1.0, 1e-9, 1e-4, 0.02, 0.099, 0.5, 2.0, 7.0, 100.0, 1e9, 1e30,
+                             -1e30, float("nan"), float("inf")])
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(opts=st.dictionaries(st.sampled_from(_FLOAT_OPTIONS), _EXTREMES | st.floats(-10, 10),
+                            min_size=1, max_size=4),
+       iterations=st.tuples(st.integers(-2, 20), st.integers(-2, 20)))
+def test_random_options_never_crash_the_process(opts, iterations):
+    # Box2D aborts the process on degenerate shapes or inertias (a too small or too large
+    # scale, a foot as wide as the shank): such values must be refused first
+    try:
+        s = sim.Sim(demo=DEMO, log=False, velocity_iterations=max(iterations[0], 0),
+                    position_iterations=max(iterations[1], 0), **opts)
+        s.step(50)  # ticks, not seconds: a valid but tiny dt must not make this slow
+    except (ValueError, sim.SimError):  # refused, or the controller stopped on a bad number
+        return
+    assert s.summary()["duration_s"] >= 0.0
