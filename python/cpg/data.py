@@ -18,6 +18,9 @@ import numpy as np
 
 #: Fewest samples a recording may have (a 10-harmonic Fourier fit needs 21).
 MIN_SAMPLES = 21
+#: Largest joint angle magnitude a recording may hold [deg]: beyond a full turn it is not a
+#: joint angle in degrees (radians or a corrupted cell), and it would overflow the float32 DMP.
+MAX_ANGLE_DEG = 360.0
 JOINTS = ("hip", "knee")
 
 _DATA_DIR = Path(__file__).resolve().parent / "data"
@@ -162,6 +165,12 @@ def read_recording(path: Union[str, Path], period_s: Optional[float] = None) -> 
         i = int(bad[0])
         raise _fail(path, f"{tname} is not strictly increasing at data rows {i + 1}-{i + 2} "
                           f"({t[i]!r} then {t[i + 1]!r})")
+    for name in ("hip_deg", "knee_deg"):
+        out = np.nonzero(np.abs(col[name]) > MAX_ANGLE_DEG)[0]
+        if out.size:
+            i = int(out[0])
+            raise _fail(path, f"data row {i + 1}: {name} = {col[name][i]!r} is beyond "
+                              f"+-{MAX_ANGLE_DEG:g} deg")
     rec.t = t
     rec.angles_deg = {"hip": col["hip_deg"], "knee": col["knee_deg"]}
     return rec

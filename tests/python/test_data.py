@@ -44,6 +44,7 @@ def test_percent_cycle_only(tmp_path):
     (lambda s: s.replace("0.05000,", "0.01000,"), "not strictly increasing"),
     (lambda s: s.replace("0.05000,", "nan,"), "NaN/inf"),
     (lambda s: s.replace(",25.0000", ",inf"), "NaN/inf"),
+    (lambda s: s.replace(",25.0000", ",1e308"), "beyond"),
     (lambda s: s.replace("0.05000,", "abc,"), "not a number"),
     (lambda s: s.replace("0.05000,", "0.05000,1,"), "fields, header has"),
     (lambda s: "\n".join(s.split("\n")[:12]) + "\n", "too few samples"),
