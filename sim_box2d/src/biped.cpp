@@ -36,8 +36,10 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
         throw std::invalid_argument("biped: dt must be finite and > 0 s");
     if (!(p.foot_radius > 0.0 && p.foot_radius < 0.5 * p.l_shank))
         throw std::invalid_argument("biped: foot_radius must be in (0, l_shank / 2) m");
-    if (p.velocity_iterations < 1 || p.position_iterations < 0)
-        throw std::invalid_argument("biped: iterations must be velocity >= 1, position >= 0");
+    // more than 1000 solver iterations per step is a typo, not a setting (it would run for hours)
+    if (p.velocity_iterations < 1 || p.velocity_iterations > 1000 || p.position_iterations < 0 ||
+        p.position_iterations > 1000)
+        throw std::invalid_argument("biped: iterations must be velocity 1..1000, position 0..1000");
     // Box2D needs every shape at least its linear slop thick in world units: thinner boxes
     // abort in its mass computation (area assertion) or collide wrongly.
     const double thinnest = std::min({2.0 * kShankHalfWidth, 2.0 * kTorsoHalfHeight,

@@ -37,6 +37,7 @@ expect 2 --tau-max -3 -- "tau_max = -3"
 expect 2 --friction nan -- "friction = nan"
 expect 2 --iterations 8,3x -- "--iterations V,P"
 expect 2 --iterations 0,3 -- "iterations must be"
+expect 2 --iterations 8,2000000000 -- "iterations must be"
 expect 2 --torso loose -- "--torso locked|free"
 expect 2 --scale 0.01 -- "linear slop"                 # Box2D would abort (area assertion)
 expect 2 --scale 1e30 -- "scale must be in (0, 100]"   # Box2D would abort (inertia assertion)
