@@ -121,20 +121,30 @@ def cmd_bench(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     demo = prepare(rec)
     t_prep = time.perf_counter() - t0
-    print(f"benchmark: learning one cycle ({Path(args.demo).name}, period "
-          f"{demo.period_s:.4f} s, 1 kHz), both joints, N = {args.basis}; "
-          f"median of {args.repeats} repeats")
-    print(f"  period identification + periodisation: {1e3 * t_prep:.2f} ms (once)")
+    times: dict = {}
     for learner in ("batch", "rls"):
-        times = []
+        times[learner] = []
         for _ in range(args.repeats):
             t0 = time.perf_counter()
             for j in JOINTS:
                 learn_joint(demo, j, learner, args.basis)
-            times.append(time.perf_counter() - t0)
-        med = statistics.median(times)
-        print(f"  {learner:5s}: median {1e3 * med:.2f} ms, min {1e3 * min(times):.2f} ms "
-              f"(target <= 5 ms: {'met' if med <= 5e-3 else 'NOT met'})")
+            times[learner].append(time.perf_counter() - t0)
+    target_s = 5e-3  # issue 3: learning one cycle, both joints, N = 25
+    if args.json:
+        print(json.dumps({"demo": Path(args.demo).name, "period_s": demo.period_s,
+                          "n_basis": args.basis, "repeats": args.repeats,
+                          "prepare_ms": 1e3 * t_prep, "target_ms": 1e3 * target_s,
+                          "learn_ms": {k: {"median": 1e3 * statistics.median(v),
+                                           "min": 1e3 * min(v)} for k, v in times.items()}}))
+        return 0
+    print(f"benchmark: learning one cycle ({Path(args.demo).name}, period "
+          f"{demo.period_s:.4f} s, 1 kHz), both joints, N = {args.basis}; "
+          f"median of {args.repeats} repeats")
+    print(f"  period identification + periodisation: {1e3 * t_prep:.2f} ms (once)")
+    for learner, v in times.items():
+        med = statistics.median(v)
+        print(f"  {learner:5s}: median {1e3 * med:.2f} ms, min {1e3 * min(v):.2f} ms "
+              f"(target <= 5 ms: {'met' if med <= target_s else 'NOT met'})")
     return 0
 
 
@@ -198,6 +208,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="gait CSV (default: the bundled cycle)")
     b.add_argument("--basis", "-N", type=_basis_count, default=25, help="kernels (default 25)")
     b.add_argument("--repeats", type=_positive_int, default=51, help="repeats (default 51)")
+    b.add_argument("--json", action="store_true", help="print one JSON object (times in ms)")
     b.set_defaults(func=cmd_bench)
 
     r = sub.add_parser("robustness", help="fit the 0.9-1.3 s and other-cycle variants",

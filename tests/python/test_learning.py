@@ -127,6 +127,15 @@ def test_cli_errors_and_help(tmp_path):
     assert _cli("fit", "x.csv", "--basis", "1").returncode == 2
 
 
+def test_cli_bench_json():
+    r = _cli("bench", "--json", "--repeats", "3")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["n_basis"] == 25 and s["repeats"] == 3
+    assert set(s["learn_ms"]) == {"batch", "rls"}
+    assert all(0 < v["min"] <= v["median"] for v in s["learn_ms"].values())
+
+
 @pytest.mark.parametrize("option", ["--h", "--alpha-z", "--period"])
 def test_cli_rejects_non_finite_options(cycle_path, option):
     r = _cli("fit", str(cycle_path), option, "inf")
