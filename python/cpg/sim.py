@@ -35,12 +35,13 @@ _CHOICES = {
     "torso": {"locked": 1, "free": 0},
     "actuation": {"motor": lib.CPG_SIM_ACT_MOTOR, "torque": lib.CPG_SIM_ACT_TORQUE},
 }
-# Python keyword -> cpg_sim_config field, for the numeric options.
-_FIELDS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "tau_max",
-           "refractory_s", "startup_duration", "startup_knee_lift", "startup_timeout", "init_hip",
-           "init_knee", "init_noise", "torso_mass", "thigh_com", "foot_radius", "friction",
-           "scale", "dt", "fall_hip_height", "velocity_iterations", "position_iterations", "seed")
-_INT_FIELDS = ("seed", "velocity_iterations", "position_iterations")
+# The numeric options are the cpg_sim_config fields of the same name, read from the cdef
+# (no hand-kept list), except those set through their own keyword or not at all.
+_CONFIG = dict(ffi.typeof("cpg_sim_config").fields)
+_NOT_NUMERIC = ("demo_csv", "model_file", "log", "adapt", "y_m_hip_symmetric", "torso_locked",
+                "actuation")
+_FIELDS = tuple(k for k in _CONFIG if k not in _NOT_NUMERIC)
+_INT_FIELDS = tuple(k for k in _FIELDS if _CONFIG[k].type.cname != "double")
 _INT_MAX = 2**31 - 1  # the C fields are int or unsigned
 _MAX_SECONDS = 1e6  # cpg_sim_run's limit, so the tick count fits a C long
 _JOINT_TYPES = {"hip": 0, "knee": 1}
