@@ -39,6 +39,16 @@ double to_num(const std::string &s, const std::string &what)
     return v;
 }
 
+// A joint angle cell [deg] -> [rad]; beyond a full turn it is not a joint angle in degrees
+// (and it would overflow the float DMP).
+double to_angle(const std::string &s, const std::string &what)
+{
+    const double deg = to_num(s, what);
+    if (std::fabs(deg) > 360.0)
+        throw std::runtime_error(what + " = " + s + " is beyond +-360 deg");
+    return deg * kPi / 180.0;
+}
+
 // Least squares of a Fourier series of n_harm harmonics of base frequency w0,
 // by the normal equations (double precision, Gauss-Jordan with pivoting).
 std::vector<double> fourier_fit(const std::vector<double> &t, const std::vector<double> &y,
@@ -112,11 +122,11 @@ void check(cpg_status s, const char *what)
 }
 } // namespace
 
-Demo load_demo(const std::string &csv_path, int n_harm, double rate_hz)
+namespace
 {
-    std::ifstream in(csv_path);
-    if (!in)
-        throw std::runtime_error("cannot open demo CSV '" + csv_path + "'");
+// The CSV after opening (see load_demo). Throws std::runtime_error.
+Demo parse_demo(std::istream &in, int n_harm, double rate_hz)
+{
     std::string line;
     int c_t = -1, c_hip = -1, c_knee = -1;
     std::vector<double> t, hip, knee;
@@ -139,22 +149,21 @@ Demo load_demo(const std::string &csv_path, int n_harm, double rate_hz)
                     c_knee = i;
             }
             if (c_t < 0 || c_hip < 0 || c_knee < 0)
-                throw std::runtime_error("demo CSV '" + csv_path +
-                                         "' needs columns time_s, hip_deg, knee_deg");
+                throw std::runtime_error("needs columns time_s, hip_deg, knee_deg");
             continue;
         }
         const int need = std::max(c_t, std::max(c_hip, c_knee));
         if (static_cast<int>(f.size()) <= need)
-            throw std::runtime_error("demo CSV: short row '" + line + "'");
+            throw std::runtime_error("short row '" + line + "'");
         t.push_back(to_num(f[static_cast<size_t>(c_t)], "time_s"));
-        hip.push_back(to_num(f[static_cast<size_t>(c_hip)], "hip_deg") * kPi / 180.0);
-        knee.push_back(to_num(f[static_cast<size_t>(c_knee)], "knee_deg") * kPi / 180.0);
+        hip.push_back(to_angle(f[static_cast<size_t>(c_hip)], "hip_deg"));
+        knee.push_back(to_angle(f[static_cast<size_t>(c_knee)], "knee_deg"));
     }
     if (t.size() < 8)
-        throw std::runtime_error("demo CSV '" + csv_path + "': too few rows");
+        throw std::runtime_error("too few rows");
     for (size_t i = 1; i < t.size(); ++i)
         if (!(t[i] > t[i - 1]))
-            throw std::runtime_error("demo CSV: time_s must increase");
+            throw std::runtime_error("time_s must increase");
     // the last row is the next heel strike (phase 100 % = phase 0): it sets the period, then goes
     const double period = t.back() - t.front();
     const double t0 = t.front();
@@ -176,6 +185,22 @@ Demo load_demo(const std::string &csv_path, int n_harm, double rate_hz)
         d.y[1].push_back(fourier_eval(ck, w0, i * d.dt));
     }
     return d;
+}
+} // namespace
+
+Demo load_demo(const std::string &csv_path, int n_harm, double rate_hz)
+{
+    std::ifstream in(csv_path);
+    if (!in)
+        throw std::runtime_error("cannot open demo CSV '" + csv_path + "'");
+    try
+    {
+        return parse_demo(in, n_harm, rate_hz);
+    }
+    catch (const std::runtime_error &e)
+    {
+        throw std::runtime_error("demo CSV '" + csv_path + "': " + e.what());
+    }
 }
 
 Model learn_model(const Demo &demo, const std::string &source, int n_basis)

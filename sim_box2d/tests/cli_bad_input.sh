@@ -8,6 +8,7 @@ DEMO=$2
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 head -c 400 "$DEMO" >"$TMP/corrupt.cpgmodel"           # not a model at all
+sed 's/^0.05000,\([^,]*\),[^,]*,/0.05000,\1,1e308,/' "$DEMO" >"$TMP/huge.csv"    # hip 1e308 deg
 printf 'libcpg-model 1\nn_basis 25\njoint hip y_m 0 w 1 2\n' >"$TMP/cut.cpgmodel"
 fails=0
 # expect STATUS ARGS... -- MESSAGE: exit STATUS and MESSAGE on stderr; --demo DEMO is
@@ -46,6 +47,7 @@ expect 1 --model /nonexistent/m.cpgmodel -- "cannot open model '/nonexistent/m.c
 expect 1 --model "$TMP/corrupt.cpgmodel" -- "first line must be 'libcpg-model 1'"
 expect 1 --model "$TMP/cut.cpgmodel" -- "cut.cpgmodel': joint hip has 2 weights, expected 50"
 expect 1 --demo /nonexistent/d.csv -- "cannot open demo CSV"
+expect 1 --demo "$TMP/huge.csv" -- "huge.csv': hip_deg = 1e308 is beyond +-360 deg"
 expect 2 --model "$TMP/cut.cpgmodel" --demo "$DEMO" -- "give --demo or --model, not both"
 expect 2 --no-such-option -- "unknown option"
 expect 1 --summary /nonexistent/s.json -- "cannot write '/nonexistent/s.json'"
