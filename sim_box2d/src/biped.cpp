@@ -45,9 +45,9 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
     const double thinnest = std::min({2.0 * kShankHalfWidth, 2.0 * kTorsoHalfHeight,
                                       2.0 * p.foot_radius, p.l_shank - 2.0 * p.foot_radius});
     if (!(thinnest * p.scale >= static_cast<double>(b2_linearSlop)))
-        throw std::invalid_argument(
-            "biped: scale * thinnest shape (" + std::to_string(thinnest) +
-            " m) must be >= Box2D's linear slop (" + std::to_string(b2_linearSlop) + " units)");
+        throw std::invalid_argument("biped: scale * thinnest shape (" + std::to_string(thinnest) +
+                                    " m) must be >= Box2D's linear slop (" +
+                                    std::to_string(b2_linearSlop) + " units)");
     const double S = p.scale;
     world_ = std::make_unique<b2World>(b2Vec2(0.0f, static_cast<float>(-p.gravity * S)));
     world_->SetAllowSleeping(false);

@@ -87,8 +87,14 @@ class Biped
     void link_mass(int i, double *m, double *I_com, double *c) const;
     /// Joint limits as Box2D holds them (robot q) [rad].
     void joint_limits(int j, double *lo, double *hi) const;
-    const BipedParams &params() const { return p_; }
-    b2World &world() { return *world_; }
+    const BipedParams &params() const
+    {
+        return p_;
+    }
+    b2World &world()
+    {
+        return *world_;
+    }
 
   private:
     b2Body *make_link(b2Vec2 origin_m, double half_w, double len, bool foot, b2Fixture **foot_fx);

@@ -392,9 +392,8 @@ Model parse_model_body(std::istream &in)
             while (is >> tok)
                 w.push_back(to_num(tok, "w"));
             if (static_cast<int>(w.size()) != 2 * m.n_basis)
-                throw std::runtime_error("joint " + name + " has " +
-                                         std::to_string(w.size()) + " weights, expected " +
-                                         std::to_string(2 * m.n_basis));
+                throw std::runtime_error("joint " + name + " has " + std::to_string(w.size()) +
+                                         " weights, expected " + std::to_string(2 * m.n_basis));
             m.w[static_cast<size_t>(type)] = w;
             has_joint[type] = true;
         }

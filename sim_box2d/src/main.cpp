@@ -201,8 +201,8 @@ int main(int argc, char **argv)
         {
             const char *s = val();
             char rest = '\0'; // a trailing character means a malformed value ("8,3x")
-            if (std::sscanf(s, "%d,%d%c", &c.velocity_iterations, &c.position_iterations,
-                            &rest) != 2)
+            if (std::sscanf(s, "%d,%d%c", &c.velocity_iterations, &c.position_iterations, &rest) !=
+                2)
             {
                 std::fprintf(stderr, "sim_box2d: --iterations V,P\n");
                 return 2;

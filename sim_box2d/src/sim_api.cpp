@@ -13,7 +13,9 @@
 
 struct cpg_sim
 {
-    explicit cpg_sim(const cpg_sim_config &c) : w(c) {}
+    explicit cpg_sim(const cpg_sim_config &c) : w(c)
+    {
+    }
     cpgsim::Walker w;
 };
 

@@ -94,11 +94,13 @@ void check_config(const cpg_sim_config &c)
     require(c.dt > 0.0 && c.dt <= 0.02, "dt", c.dt, "in (0, 0.02] s");
     require(c.omega0 > 0.0 && std::isfinite(c.omega0), "omega0", c.omega0, "finite and > 0 rad/s");
     require(c.K >= 0.0 && c.K <= 1.0, "K", c.K, "in [0, 1]");
-    require(c.tau_max > 0.0 && std::isfinite(c.tau_max), "tau_max", c.tau_max, "finite and > 0 N m");
+    require(c.tau_max > 0.0 && std::isfinite(c.tau_max), "tau_max", c.tau_max,
+            "finite and > 0 N m");
     require(c.r0 >= 0.0 && std::isfinite(c.r0), "r0", c.r0, "finite and >= 0");
     require(std::isfinite(c.y_m_hip), "y_m_hip", c.y_m_hip, "finite [rad]");
     require(std::isfinite(c.y_m_knee), "y_m_knee", c.y_m_knee, "finite [rad]");
-    require(c.kp_hip >= 0.0 && std::isfinite(c.kp_hip), "kp_hip", c.kp_hip, "finite and >= 0 N m/rad");
+    require(c.kp_hip >= 0.0 && std::isfinite(c.kp_hip), "kp_hip", c.kp_hip,
+            "finite and >= 0 N m/rad");
     require(c.kp_knee >= 0.0 && std::isfinite(c.kp_knee), "kp_knee", c.kp_knee,
             "finite and >= 0 N m/rad");
     require(c.kd >= 0.0 && std::isfinite(c.kd), "kd", c.kd, "finite and >= 0 N m s/rad");
@@ -114,8 +116,8 @@ void check_config(const cpg_sim_config &c)
             "finite [rad]");
     require(c.startup_timeout >= 0.0 && std::isfinite(c.startup_timeout), "startup_timeout",
             c.startup_timeout, "finite and >= 0 s");
-    require(c.refractory_s >= 0.0 && std::isfinite(c.refractory_s), "refractory_s",
-            c.refractory_s, "finite and >= 0 s");
+    require(c.refractory_s >= 0.0 && std::isfinite(c.refractory_s), "refractory_s", c.refractory_s,
+            "finite and >= 0 s");
     require(c.torso_mass > 0.0 && std::isfinite(c.torso_mass), "torso_mass", c.torso_mass,
             "finite and > 0 kg");
     require(c.thigh_com >= 0.0 && c.thigh_com <= 0.2, "thigh_com", c.thigh_com, "in [0, 0.2] m");

@@ -44,13 +44,28 @@ class Walker
     /// Advance n ticks; returns CPG_SIM_OK, CPG_SIM_FELL or CPG_SIM_ERR_CPG.
     int step(long n);
     void state(cpg_sim_state *s) const;
-    const std::vector<double> &log() const { return log_; }
-    const std::vector<StepEvent> &events() const { return events_; }
+    const std::vector<double> &log() const
+    {
+        return log_;
+    }
+    const std::vector<StepEvent> &events() const
+    {
+        return events_;
+    }
     std::string summary_json() const;
     void write_log(const std::string &path) const; ///< throws on I/O failure
-    const Model &model() const { return model_; }
-    double wall_time_s() const { return wall_s_; }
-    double dt() const { return cfg_.dt; } ///< [s]
+    const Model &model() const
+    {
+        return model_;
+    }
+    double wall_time_s() const
+    {
+        return wall_s_;
+    }
+    double dt() const
+    {
+        return cfg_.dt;
+    } ///< [s]
     /// The controller's desired joint angles over one cycle of its limit cycle
     /// (n samples, left leg phase 2 pi i / n, right leg pi ahead), no contacts (4 n values).
     std::vector<double> pattern(size_t n) const;
