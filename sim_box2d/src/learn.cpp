@@ -203,6 +203,12 @@ Demo load_demo(const std::string &csv_path, int n_harm, double rate_hz)
     }
 }
 
+namespace
+{
+constexpr double kKernelWidthPerBasis = 5.6; // h = 5.6 N = 140 at N = 25 [-]
+constexpr double kAlphaZ = 20.0;             // beta_z = alpha_z / 4: critically damped [-]
+} // namespace
+
 Model learn_model(const Demo &demo, const std::string &source, int n_basis)
 {
     Model m;
@@ -213,12 +219,14 @@ Model learn_model(const Demo &demo, const std::string &source, int n_basis)
     m.n_basis = n_basis;
     const size_t n = demo.y[0].size();
     const int periods = 3;
+    // The same kernel width and DMP gains as `python -m cpg fit` (python/cpg/learn.py,
+    // tuned on the bundled cycle), so both learners build the same kind of model.
     cpg_lwr_def ld = cpg_lwr_default_def();
     ld.n_basis = n_basis;
-    ld.h = cpg_from_float(static_cast<float>(2.5 * n_basis));
+    ld.h = cpg_from_float(static_cast<float>(kKernelWidthPerBasis * n_basis));
     ld.learn = true;
     m.kernel = ld.kernel;
-    m.h = 2.5 * n_basis;
+    m.h = kKernelWidthPerBasis * n_basis;
     std::vector<cpg_scalar> storage(cpg_lwr_storage_len(n_basis, true));
     const cpg_scalar omega = cpg_from_float(static_cast<float>(m.omega_demo));
     const cpg_scalar dt = cpg_from_float(static_cast<float>(demo.dt));
@@ -233,6 +241,8 @@ Model learn_model(const Demo &demo, const std::string &source, int n_basis)
         cpg_lwr lwr;
         check(cpg_lwr_init(&lwr, &ld, storage.data(), storage.size()), "lwr init");
         cpg_dmp_def dd = cpg_dmp_default_def();
+        dd.alpha_z = cpg_from_float(static_cast<float>(kAlphaZ));
+        dd.beta_z = cpg_from_float(static_cast<float>(kAlphaZ / 4.0));
         dd.y_m = cpg_from_float(static_cast<float>(mean));
         dd.y0 = cpg_from_float(static_cast<float>(y[0]));
         m.alpha_z = cpg_to_float(dd.alpha_z);
