@@ -6,7 +6,8 @@ SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 
 APT_PKGS="build-essential cmake ninja-build pkg-config libbox2d-dev gcc-arm-none-eabi \
-libnewlib-arm-none-eabi qemu-system-arm binutils-arm-none-eabi python3-dev python3-pip"
+libnewlib-arm-none-eabi qemu-system-arm binutils-arm-none-eabi python3-dev python3-pip \
+clang-format"
 missing=""
 for p in $APT_PKGS; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

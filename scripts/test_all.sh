@@ -6,6 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 
+echo "== clang-format check"
+bash scripts/check_format.sh
+
 echo "== C build (float, warnings as errors) and ctest"
 cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null
 cmake --build build/ci
