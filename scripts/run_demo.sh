@@ -3,7 +3,7 @@
 # from the bundled human demonstration, walk the Box2D biped from standing with
 # frequency adaptation, print the summary, write the figures and the GIF, and
 # measure the targets.
-#   bash scripts/run_demo.sh            # ~6 min (the parameter searches are ~4 of it)
+#   bash scripts/run_demo.sh            # ~2.5 min on 2 cores (most of it the parameter searches)
 # Outputs: figures/sim/*.png, walker.gif, summary.json, targets*.json, param_search*.*,
 #          principled_sets.json (committed),
 #          build/demo/model.cpgmodel, walk.csv, walk_summary.json (not committed).
