@@ -110,6 +110,29 @@ cpg_status cpg_dmp_teach(cpg_dmp *dmp, cpg_scalar y_demo, cpg_scalar ydot_demo, 
     return CPG_OK;
 }
 
+cpg_status cpg_dmp_teach_run(cpg_dmp *dmp, const cpg_scalar *y_demo, const cpg_scalar *ydot_demo,
+                             size_t n, cpg_scalar omega, cpg_scalar dt, cpg_scalar *f_target)
+{
+    CPG_CHECK(dmp != NULL && y_demo != NULL && ydot_demo != NULL, CPG_ERR_ARG);
+    for (size_t i = 0; i < n; ++i)
+        if (!cpg_isfinite(y_demo[i]) || !cpg_isfinite(ydot_demo[i]))
+            return CPG_ERR_NUMERIC;
+    const cpg_dmp before = *dmp; /* restored if a step fails part-way */
+    for (size_t i = 0; i < n; ++i)
+    {
+        cpg_scalar f;
+        const cpg_status s = cpg_dmp_teach(dmp, y_demo[i], ydot_demo[i], omega, dt, &f);
+        if (s != CPG_OK)
+        {
+            *dmp = before;
+            return s;
+        }
+        if (f_target != NULL)
+            f_target[i] = f;
+    }
+    return CPG_OK;
+}
+
 cpg_status cpg_dmp_set_state(cpg_dmp *dmp, cpg_scalar y, cpg_scalar z)
 {
     CPG_CHECK(dmp != NULL, CPG_ERR_ARG);

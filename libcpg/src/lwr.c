@@ -435,6 +435,21 @@ cpg_status cpg_lwr_update_basis(cpg_lwr *lwr, const cpg_lwr_basis *basis, cpg_sc
     return CPG_OK;
 }
 
+cpg_status cpg_lwr_update_run(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scalar *r,
+                              const cpg_scalar *target, size_t n)
+{
+    CPG_CHECK(lwr != NULL && phi != NULL && r != NULL && target != NULL, CPG_ERR_ARG);
+    if (lwr->P == NULL)
+        return CPG_ERR_STATE;
+    for (size_t i = 0; i < n; ++i)
+        if (!cpg_isfinite(phi[i]) || !cpg_isfinite(r[i]) || !cpg_isfinite(target[i]))
+            return CPG_ERR_NUMERIC;
+    /* with finite inputs cpg_lwr_update cannot fail (bad numerics skip a kernel) */
+    for (size_t i = 0; i < n; ++i)
+        (void)cpg_lwr_update(lwr, phi[i], r[i], target[i]);
+    return CPG_OK;
+}
+
 cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scalar *r,
                              const cpg_scalar *target, size_t n)
 {

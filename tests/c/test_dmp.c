@@ -170,6 +170,53 @@ static int test_dmp_teach_golden(void)
     return 0;
 }
 
+/* cpg_dmp_teach_run is cpg_dmp_teach in a loop, bit for bit (the golden teach
+ * samples); a NaN anywhere in the input is CPG_ERR_NUMERIC before any step, with
+ * the DMP unchanged; NULL targets only advance z. */
+static int test_dmp_teach_run(void)
+{
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, true))
+        return 1;
+    long n = cpg_test_read("dmp_teach.csv", buf, 16384) / 4;
+    CPG_ENSURE(n > 8 && n <= 4 * NS); /* the sizes of ybuf, ydbuf, pbuf */
+    for (long i = 0; i < n; ++i)
+    {
+        ybuf[i] = S(buf[4 * i]);
+        ydbuf[i] = S(buf[4 * i + 1]);
+    }
+    cpg_dmp_def d = cpg_dmp_default_def();
+    d.y_m = S(0.344);
+    const cpg_scalar omega = S(6.283185307179586 / 1.17), dt = S(1.0 / 1024.0);
+    cpg_dmp one, many, warm;
+    CPG_ENSURE_OK(cpg_dmp_init(&one, &d, &lwr));
+    CPG_ENSURE_OK(cpg_dmp_init(&many, &d, &lwr));
+    CPG_ENSURE_OK(cpg_dmp_init(&warm, &d, &lwr));
+    CPG_ENSURE_OK(cpg_dmp_teach_run(&many, ybuf, ydbuf, (size_t)n, omega, dt, pbuf));
+    CPG_ENSURE_OK(cpg_dmp_teach_run(&warm, ybuf, ydbuf, (size_t)n, omega, dt, NULL));
+    for (long i = 0; i < n; ++i)
+    {
+        cpg_scalar f;
+        CPG_ENSURE_OK(cpg_dmp_teach(&one, ybuf[i], ydbuf[i], omega, dt, &f));
+        CPG_ENSURE(f == pbuf[i]);
+    }
+    /* field by field: memcmp would also compare the structs' padding */
+    CPG_ENSURE(one.y == many.y && one.z == many.z && one.ydot == many.ydot && one.f == many.f);
+    CPG_ENSURE(one.y == warm.y && one.z == warm.z && one.ydot == warm.ydot && one.f == warm.f);
+#if !defined(CPG_FIXED_POINT) /* Q16.16 has no NaN */
+    ydbuf[n / 2] = S(NAN);
+    CPG_ENSURE_UNCHANGED(&many, sizeof many,
+                         cpg_dmp_teach_run(&many, ybuf, ydbuf, (size_t)n, omega, dt, pbuf),
+                         CPG_ERR_NUMERIC);
+#endif
+    CPG_ENSURE_UNCHANGED(&many, sizeof many,
+                         cpg_dmp_teach_run(&many, ybuf, ydbuf, 1, omega, S(0.0), pbuf),
+                         CPG_ERR_ARG);
+    CPG_ENSURE_UNCHANGED(&many, sizeof many,
+                         cpg_dmp_teach_run(&many, NULL, ydbuf, 1, omega, dt, pbuf), CPG_ERR_ARG);
+    return 0;
+}
+
 /* Time scaling (eq 1-5): the path as a function of phase does not depend on
  * omega. (a) With the same phase step omega dt the y sequence is identical
  * and ydot scales exactly with omega. (b) At the same dt = 1/1024 s, omega = 5 and
@@ -473,6 +520,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_dmp_defaults);
     CPG_RUN(test_dmp_rollout_golden);
     CPG_RUN(test_dmp_teach_golden);
+    CPG_RUN(test_dmp_teach_run);
     CPG_RUN(test_dmp_time_scaling);
     CPG_RUN(test_dmp_amplitude_offset);
     CPG_RUN(test_dmp_limit_cycle);

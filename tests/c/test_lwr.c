@@ -381,6 +381,47 @@ static int test_lwr_learn_off(void)
     return 0;
 }
 
+/* cpg_lwr_update_run is cpg_lwr_update in a loop, bit for bit (weights, P and
+ * counters); a NaN sample is CPG_ERR_NUMERIC before any update; learn off is
+ * CPG_ERR_STATE. */
+static int test_lwr_update_run(void)
+{
+    enum
+    {
+        N = 600
+    };
+    static cpg_scalar storage2[CPG_LWR_STORAGE_LEN(NB, 1)];
+    static cpg_scalar ph[N], rr[N], tt[N];
+    for (int i = 0; i < N; ++i)
+    {
+        ph[i] = S(0.0131 * i);
+        rr[i] = S(1.0);
+        tt[i] = S(0.3 * sin(0.0131 * i) + 0.1 * cos(0.0262 * i));
+    }
+    cpg_lwr_def d = cpg_lwr_default_def();
+    cpg_lwr a, b;
+    CPG_ENSURE_OK(cpg_lwr_init(&a, &d, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE_OK(cpg_lwr_init(&b, &d, storage2, sizeof storage2 / sizeof storage2[0]));
+    for (int i = 0; i < N; ++i)
+        CPG_ENSURE_OK(cpg_lwr_update(&a, ph[i], rr[i], tt[i]));
+    CPG_ENSURE_OK(cpg_lwr_update_run(&b, ph, rr, tt, N));
+    CPG_ENSURE(memcmp(a.w, b.w, sizeof(cpg_scalar) * 2 * NB) == 0);
+    CPG_ENSURE(memcmp(a.P, b.P, sizeof(cpg_scalar) * 3 * NB) == 0);
+    CPG_ENSURE(a.n_updates == b.n_updates && a.n_skipped == b.n_skipped && a.n_updates > 0);
+#if !defined(CPG_FIXED_POINT) /* Q16.16 has no NaN */
+    tt[N - 1] = S(NAN);
+    const cpg_scalar w0 = b.w[0];
+    const uint32_t u0 = b.n_updates;
+    CPG_ENSURE_STATUS(cpg_lwr_update_run(&b, ph, rr, tt, N), CPG_ERR_NUMERIC);
+    CPG_ENSURE(b.w[0] == w0 && b.n_updates == u0);
+#endif
+    CPG_ENSURE_STATUS(cpg_lwr_update_run(&b, NULL, rr, tt, N), CPG_ERR_ARG);
+    d.learn = false;
+    CPG_ENSURE_OK(cpg_lwr_init(&b, &d, storage2, CPG_LWR_STORAGE_LEN(NB, 0)));
+    CPG_ENSURE_STATUS(cpg_lwr_update_run(&b, ph, rr, tt, 1), CPG_ERR_STATE);
+    return 0;
+}
+
 /* Snapshot of the struct and its storage, for the error-contract checks. */
 static unsigned char snap[sizeof(cpg_lwr) + sizeof storage];
 static void take(const cpg_lwr *lwr)
@@ -626,6 +667,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_lwr_p_bounded);
     CPG_RUN(test_lwr_update_gate);
     CPG_RUN(test_lwr_learn_off);
+    CPG_RUN(test_lwr_update_run);
     CPG_RUN(test_lwr_bad_inputs);
     CPG_RUN(test_lwr_basis_same_as_direct);
     CPG_RUN(test_lwr_init_shared);

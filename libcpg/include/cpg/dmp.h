@@ -86,6 +86,15 @@ CPG_API cpg_status cpg_dmp_step_f(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar f
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC.
 CPG_API cpg_status cpg_dmp_teach(cpg_dmp *dmp, cpg_scalar y_demo, cpg_scalar ydot_demo,
                                  cpg_scalar omega, cpg_scalar dt, cpg_scalar *f_target);
+/// Batch teaching: cpg_dmp_teach over n demo samples in order (one call instead
+/// of n, for bindings and off-line learning). Inputs are checked before any
+/// step; on error the DMP is unchanged.
+/// @param[in] y_demo (n) [rad] @param[in] ydot_demo (n) [rad/s]
+/// @param[out] f_target (n) [rad], or NULL to only advance z (a warm-up)
+/// @return CPG_OK, CPG_ERR_ARG (NULL, omega or dt <= 0), CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_dmp_teach_run(cpg_dmp *dmp, const cpg_scalar *y_demo,
+                                     const cpg_scalar *ydot_demo, size_t n, cpg_scalar omega,
+                                     cpg_scalar dt, cpg_scalar *f_target);
 /// Set the state (for example onto a stored limit-cycle point) [rad].
 CPG_API cpg_status cpg_dmp_set_state(cpg_dmp *dmp, cpg_scalar y, cpg_scalar z);
 /// Set the offset y_m [rad].

@@ -150,6 +150,12 @@ CPG_API cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scala
 /// @param[in] target forcing-term target [rad]
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STATE (learn off), CPG_ERR_NUMERIC.
 CPG_API cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar target);
+/// cpg_lwr_update over n samples in order (one call instead of n). Inputs are
+/// checked before any update.
+/// @param[in] phi (n) [rad] @param[in] r (n) [-] @param[in] target (n) [rad]
+/// @return CPG_OK, CPG_ERR_ARG (NULL), CPG_ERR_STATE (learn off), CPG_ERR_NUMERIC.
+CPG_API cpg_status cpg_lwr_update_run(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scalar *r,
+                                      const cpg_scalar *target, size_t n);
 /// Batch weighted least squares over n samples (replaces weights and P_k).
 /// @param[in] phi (n) [rad] @param[in] r (n) [-] @param[in] target (n) [rad]
 /// @return CPG_OK, CPG_ERR_ARG (NULL, n < 1), CPG_ERR_STATE (learn off),
