@@ -27,6 +27,14 @@ extern "C"
         CPG_SIM_ACT_TORQUE = 1 ///< Equal and opposite body torques (ApplyTorque).
     } cpg_sim_actuation;
 
+    /// Foot-ground contact model.
+    typedef enum cpg_sim_contact
+    {
+        CPG_SIM_CONTACT_RIGID = 0,  ///< Box2D's rigid contact (the default).
+        CPG_SIM_CONTACT_PENALTY = 1 ///< Feet do not collide in Box2D; a spring-damper normal force
+                                    ///< and a capped viscous friction act on each foot instead.
+    } cpg_sim_contact;
+
     /// Status of create/step/run.
     typedef enum cpg_sim_status
     {
@@ -74,6 +82,11 @@ extern "C"
         double dt;               ///< [s]
         double fall_hip_height;  ///< Fall if the hip goes below this [m].
         int log;                 ///< 1: keep the per-tick log in memory.
+        int contact;             ///< cpg_sim_contact.
+        int substeps;            ///< Box2D steps of dt / substeps per controller tick [-].
+        double contact_k;        ///< Penalty ground stiffness [N/m].
+        double contact_c;        ///< Penalty normal damping [N s/m].
+        double contact_ct;       ///< Penalty tangential viscous coefficient [N s/m].
     } cpg_sim_config;
 
     /// Instantaneous state.

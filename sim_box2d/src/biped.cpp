@@ -37,6 +37,13 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
     if (!(p.foot_radius > 0.0 && p.foot_radius < 0.5 * p.l_shank))
         throw std::invalid_argument("biped: foot_radius must be in (0, l_shank / 2) m");
     // more than 1000 solver iterations per step is a typo, not a setting (it would run for hours)
+    if (p.substeps < 1 || p.substeps > 1000)
+        throw std::invalid_argument("biped: substeps must be 1..1000");
+    if (p.penalty &&
+        !(p.contact_k > 0.0 && std::isfinite(p.contact_k) && p.contact_c >= 0.0 &&
+          std::isfinite(p.contact_c) && p.contact_ct >= 0.0 && std::isfinite(p.contact_ct)))
+        throw std::invalid_argument("biped: penalty contact needs k > 0 N/m, c >= 0 and ct >= 0 "
+                                    "N s/m, all finite");
     if (p.velocity_iterations < 1 || p.velocity_iterations > 1000 || p.position_iterations < 0 ||
         p.position_iterations > 1000)
         throw std::invalid_argument("biped: iterations must be velocity 1..1000, position 0..1000");
@@ -151,6 +158,9 @@ b2Body *Biped::make_link(b2Vec2 origin_m, double half_w, double len, bool foot, 
         c.m_radius = static_cast<float>(p_.foot_radius * S);
         c.m_p.Set(0.0f, static_cast<float>(-(len - p_.foot_radius) * S));
         fd.shape = &c;
+        // penalty ground: the foot collides with nothing in Box2D (apply_ground_forces)
+        if (p_.penalty)
+            fd.filter.maskBits = 0;
         *foot_fx = b->CreateFixture(&fd);
     }
     return b;
@@ -193,7 +203,57 @@ void Biped::step()
             jt->GetBodyA()->ApplyTorque(static_cast<float>(-t), true);
         }
     }
-    world_->Step(static_cast<float>(p_.dt), p_.velocity_iterations, p_.position_iterations);
+    if (p_.substeps == 1 && !p_.penalty)
+    {
+        world_->Step(static_cast<float>(p_.dt), p_.velocity_iterations, p_.position_iterations);
+        return;
+    }
+    fn_peak_ = 0.0;
+    const float h = static_cast<float>(p_.dt / p_.substeps);
+    for (int k = 0; k < p_.substeps; ++k)
+    {
+        if (k > 0 && !p_.use_motors)
+            for (int j = 0; j < 4; ++j)
+            {
+                // Box2D clears applied torques after each Step: apply them for every substep
+                b2RevoluteJoint *jt = joint_[j];
+                const double t = tau_[j] * S2;
+                jt->GetBodyB()->ApplyTorque(static_cast<float>(t), true);
+                jt->GetBodyA()->ApplyTorque(static_cast<float>(-t), true);
+            }
+        if (p_.penalty)
+            apply_ground_forces();
+        world_->Step(h, p_.velocity_iterations, p_.position_iterations);
+    }
+}
+
+double Biped::foot_penetration(int leg) const
+{
+    return p_.foot_radius - foot_y(leg); // the ground is y = 0
+}
+
+void Biped::apply_ground_forces()
+{
+    const double S = p_.scale;
+    const double lf = (p_.l_shank - p_.foot_radius) * S;
+    for (int leg = 0; leg < kLegs; ++leg)
+    {
+        const double d = foot_penetration(leg);
+        if (!(d > 0.0))
+            continue;
+        b2Body *b = shank_[leg];
+        const b2Vec2 centre = b->GetWorldPoint(b2Vec2(0.0f, static_cast<float>(-lf)));
+        // contact point: the lowest point of the circle (a rolling foot has v_t = 0 there)
+        const b2Vec2 cp(centre.x, centre.y - static_cast<float>(p_.foot_radius * S));
+        const b2Vec2 v = b->GetLinearVelocityFromWorldPoint(cp);
+        const double vx = v.x / S, vy = v.y / S; // [m/s]
+        const double fn = std::max(0.0, p_.contact_k * d - p_.contact_c * vy);
+        const double cap = p_.friction * fn;
+        const double ft = std::max(-cap, std::min(cap, -p_.contact_ct * vx));
+        fn_peak_ = std::max(fn_peak_, fn);
+        // forces in world units: lengths scale by S, masses do not
+        b->ApplyForce(b2Vec2(static_cast<float>(ft * S), static_cast<float>(fn * S)), cp, true);
+    }
 }
 
 std::array<double, 4> Biped::joint_angles() const
@@ -215,6 +275,12 @@ std::array<double, 4> Biped::joint_speeds() const
 std::array<bool, 2> Biped::foot_contacts() const
 {
     std::array<bool, 2> c{false, false};
+    if (p_.penalty)
+    {
+        for (int leg = 0; leg < kLegs; ++leg)
+            c[leg] = foot_penetration(leg) > 0.0;
+        return c;
+    }
     for (int leg = 0; leg < kLegs; ++leg)
         for (const b2ContactEdge *e = shank_[leg]->GetContactList(); e; e = e->next)
         {

@@ -49,6 +49,14 @@ struct BipedParams
     int velocity_iterations = 8, position_iterations = 3; ///< solver iterations [-]
     double dt = 0.001;                                    ///< [s]
     double lift = 0.0; ///< initial height of the foot bottoms above ground (tests) [m]
+    int substeps = 1;  ///< Box2D steps of dt / substeps per step() [-]
+    /// Penalty ground instead of Box2D's rigid contact: the feet do not collide with the
+    /// ground; each substep applies F_n = max(0, k d + c d') (d the foot circle's penetration)
+    /// and a viscous friction -ct v_t capped at mu F_n at the contact point.
+    bool penalty = false;
+    double contact_k = 2.0e4;  ///< [N/m]
+    double contact_c = 100.0;  ///< [N s/m]
+    double contact_ct = 100.0; ///< [N s/m]
 };
 
 /// Joint order as cpg_joint: L hip, L knee, R hip, R knee. Leg order L, R.
@@ -63,8 +71,15 @@ class Biped
 
     /// Set the joint torques for the next step (robot convention) [N m].
     void set_torques(const std::array<double, 4> &tau);
-    /// One Box2D step of dt.
+    /// One step of dt: `substeps` Box2D steps (penalty forces before each).
     void step();
+    /// Penetration of the foot circle into the ground (> 0 in contact) [m].
+    double foot_penetration(int leg) const;
+    /// Largest penalty normal force of either foot over the last step() [N].
+    double peak_normal_force() const
+    {
+        return fn_peak_;
+    }
 
     std::array<double, 4> joint_angles() const; ///< robot q [rad]
     std::array<double, 4> joint_speeds() const; ///< robot qd [rad/s]
@@ -108,6 +123,8 @@ class Biped
     std::array<b2Fixture *, 2> foot_{};
     std::array<b2RevoluteJoint *, 4> joint_{};
     std::array<double, 4> tau_{};
+    double fn_peak_ = 0.0;
+    void apply_ground_forces();
 };
 
 } // namespace cpgsim

@@ -42,6 +42,11 @@ void usage(FILE *f)
         "  --init-hip RAD --init-knee RAD   standing posture, robot convention (0, 0)\n"
         "  --foot-radius M --friction MU --scale UNITS_PER_M --iterations V,P --dt S\n"
         "  --torso-mass KG --thigh-com M   model ablations (Table I: 1.0; COM 0.1 m from the hip)\n"
+        "  --contact rigid|penalty  Box2D rigid foot contact (default) or a spring-damper\n"
+        "                      ground: F_n = max(0, k d + c d'), friction -ct v capped at mu F_n\n"
+        "  --substeps N        Box2D steps per 1 ms tick (default 1; 8 for penalty, README)\n"
+        "  --contact-k N_PER_M --contact-c NS_PER_M --contact-ct NS_PER_M  penalty ground\n"
+        "                      (defaults 2e4, 100, 100)\n"
         "  --quiet             no progress line\n"
         "  --help              this text\n"
         "Exit status: 0 when the walk ran (a fall is a result: \"fell\" in the summary), 1 for an\n"
@@ -208,6 +213,32 @@ int main(int argc, char **argv)
                 return 2;
             }
         }
+        else if (a == "--contact")
+        {
+            const std::string v = val();
+            if (v != "rigid" && v != "penalty")
+            {
+                std::fprintf(stderr, "sim_box2d: --contact rigid|penalty\n");
+                return 2;
+            }
+            c.contact = v == "rigid" ? CPG_SIM_CONTACT_RIGID : CPG_SIM_CONTACT_PENALTY;
+        }
+        else if (a == "--substeps")
+        {
+            const double v = dval();
+            if (!(v >= 1 && v <= 1000 && v == static_cast<double>(static_cast<int>(v))))
+            {
+                std::fprintf(stderr, "sim_box2d: --substeps needs an integer in 1..1000\n");
+                return 2;
+            }
+            c.substeps = static_cast<int>(v);
+        }
+        else if (a == "--contact-k")
+            c.contact_k = dval();
+        else if (a == "--contact-c")
+            c.contact_c = dval();
+        else if (a == "--contact-ct")
+            c.contact_ct = dval();
         else if (a == "--quiet")
             quiet = true;
         else if (a == "--paper")

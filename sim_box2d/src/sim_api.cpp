@@ -71,6 +71,15 @@ extern "C"
         c.dt = 0.001;
         c.fall_hip_height = 0.25;
         c.log = 1;
+        c.contact = CPG_SIM_CONTACT_RIGID;
+        c.substeps = 1;
+        // penalty ground (used only with CPG_SIM_CONTACT_PENALTY), chosen without walking:
+        // k gives the 19.2 N robot on one foot a static sink of 0.96 mm (the middle of
+        // 0.5-2 mm), c the geometric middle of PAPER.md 1.9's 50-200 N s/m (damping ratio 0.25
+        // of the robot on one foot), the same viscous coefficient tangentially
+        c.contact_k = 2.0e4;
+        c.contact_c = 100.0;
+        c.contact_ct = 100.0;
         return c;
     }
 

@@ -123,6 +123,15 @@ void check_config(const cpg_sim_config &c)
     require(c.thigh_com >= 0.0 && c.thigh_com <= 0.2, "thigh_com", c.thigh_com, "in [0, 0.2] m");
     require(c.friction >= 0.0 && std::isfinite(c.friction), "friction", c.friction,
             "finite and >= 0");
+    require(c.contact == CPG_SIM_CONTACT_RIGID || c.contact == CPG_SIM_CONTACT_PENALTY, "contact",
+            c.contact, "CPG_SIM_CONTACT_RIGID or CPG_SIM_CONTACT_PENALTY");
+    require(c.substeps >= 1 && c.substeps <= 1000, "substeps", c.substeps, "in 1..1000");
+    require(c.contact_k > 0.0 && std::isfinite(c.contact_k), "contact_k", c.contact_k,
+            "finite and > 0 N/m");
+    require(c.contact_c >= 0.0 && std::isfinite(c.contact_c), "contact_c", c.contact_c,
+            "finite and >= 0 N s/m");
+    require(c.contact_ct >= 0.0 && std::isfinite(c.contact_ct), "contact_ct", c.contact_ct,
+            "finite and >= 0 N s/m");
     require(std::isfinite(c.fall_hip_height), "fall_hip_height", c.fall_hip_height, "finite [m]");
 }
 } // namespace
@@ -155,6 +164,11 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
     bp_.velocity_iterations = cfg.velocity_iterations;
     bp_.position_iterations = cfg.position_iterations;
     bp_.dt = cfg.dt;
+    bp_.substeps = cfg.substeps;
+    bp_.penalty = cfg.contact == CPG_SIM_CONTACT_PENALTY;
+    bp_.contact_k = cfg.contact_k;
+    bp_.contact_c = cfg.contact_c;
+    bp_.contact_ct = cfg.contact_ct;
     double hip = cfg.init_hip, knee = cfg.init_knee;
     if (cfg.seed != 0)
     {
@@ -572,7 +586,19 @@ std::string Walker::summary_json() const
       << ", \"com_from_joint_m\": {\"thigh\": " << jnum(bp_.c_thigh)
       << ", \"shank\": " << jnum(bp_.c_shank) << "}"
       << ", \"total_mass_kg\": " << jnum(m_total) << ", \"demo\": " << jstr(demo_)
-      << ", \"model_file\": " << jstr(model_file_) << "}\n";
+      << ", \"model_file\": " << jstr(model_file_);
+    // only off the default, so that a default run's summary stays the same text
+    if (bp_.penalty || bp_.substeps != 1)
+    {
+        o << ", \"contact\": " << (bp_.penalty ? "\"penalty\"" : "\"rigid\"")
+          << ", \"substeps\": " << bp_.substeps;
+        if (bp_.penalty)
+            o << ", \"contact_k_N_per_m\": " << jnum(bp_.contact_k)
+              << ", \"contact_c_Ns_per_m\": " << jnum(bp_.contact_c)
+              << ", \"contact_ct_Ns_per_m\": " << jnum(bp_.contact_ct)
+              << ", \"contact_sink_one_foot_m\": " << jnum(m_total * bp_.gravity / bp_.contact_k);
+    }
+    o << "}\n";
     o << "}\n";
     return o.str();
 }
