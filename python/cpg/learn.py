@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Tuple
+from typing import Dict, Optional, Tuple
 
 import numpy as np
 
@@ -136,42 +136,35 @@ def teaching_samples(demo: Demonstration, joint: str, n_passes: int,
 
 def _teach(dmp: Dmp, y: np.ndarray, ydot: np.ndarray, omega: float, dt: float,
            start: int, lwr: Optional[Lwr], phi: Optional[np.ndarray]) -> Tuple[np.ndarray, float]:
-    """Run cpg_dmp_teach over the samples; from index start on, either collect the
-    targets (lwr None) or feed each to cpg_lwr_update (the RLS learner; returns
-    no targets). Also returns z after the warm-up (the samples before start) [rad].
-    Calls lib directly: this loop is the learning-time budget."""
-    teach, update = lib.cpg_dmp_teach, lib.cpg_lwr_update
-    dc = dmp._c
-    out = ffi.new("cpg_scalar *")
+    """Run cpg_dmp_teach over the samples (one C call, cpg_dmp_teach_run); from
+    index start on, either return the targets (lwr None) or feed them to
+    cpg_lwr_update (the RLS learner, one C call, cpg_lwr_update_run). The targets
+    do not depend on the weights, so teaching first and updating after is the
+    same as interleaving them. Also returns z after the warm-up (the samples
+    before start) [rad]."""
+    ys = np.ascontiguousarray(to_scalar(y))
+    yds = np.ascontiguousarray(to_scalar(ydot))
+    f = np.zeros(ys.size, dtype=ys.dtype)
     w, h = to_scalar(omega), to_scalar(dt)
-    ys = to_scalar(y).tolist()
-    yds = to_scalar(ydot).tolist()
-    n = len(ys)
-    targets: List[object] = []
-    for k in range(start):
-        s = teach(dc, ys[k], yds[k], w, h, out)
-        if s:
-            check(s, "cpg_dmp_teach")
+
+    def ptr(a: np.ndarray, offset: int = 0) -> object:
+        return ffi.cast("cpg_scalar *", ffi.from_buffer(a)) + offset
+
+    check(lib.cpg_dmp_teach_run(dmp._c, ptr(ys), ptr(yds), start, w, h, ffi.NULL),
+          "cpg_dmp_teach_run")
     z_start = dmp.z
+    n = ys.size - start
+    check(lib.cpg_dmp_teach_run(dmp._c, ptr(ys, start), ptr(yds, start), n, w, h, ptr(f, start)),
+          "cpg_dmp_teach_run")
     if lwr is None:
-        for k in range(start, n):
-            s = teach(dc, ys[k], yds[k], w, h, out)
-            if s:
-                check(s, "cpg_dmp_teach")
-            targets.append(out[0])
-    else:
-        lc = lwr._c
-        assert phi is not None, "the RLS learner needs the phases"
-        ps = to_scalar(phi).tolist()
-        one = to_scalar(1.0)
-        for k in range(start, n):
-            s = teach(dc, ys[k], yds[k], w, h, out)
-            if s:
-                check(s, "cpg_dmp_teach")
-            s = update(lc, ps[k], one, out[0])
-            if s:
-                check(s, "cpg_lwr_update")
-    return np.asarray(targets), z_start
+        return f[start:], z_start
+    if phi is None:
+        raise ValueError("the RLS learner needs the phases")
+    ps = np.ascontiguousarray(to_scalar(phi))
+    ones = np.ascontiguousarray(to_scalar(np.ones(ps.size)))
+    check(lib.cpg_lwr_update_run(lwr._c, ptr(ps, start), ptr(ones, start), ptr(f, start), n),
+          "cpg_lwr_update_run")
+    return np.zeros(0), z_start
 
 
 def learn_joint(demo: Demonstration, joint: str, learner: str = "batch", n_basis: int = 25,
