@@ -81,6 +81,9 @@ def main() -> int:
     ap.add_argument("--ym-hip", help="hip offset [rad] or 'sym' (default: the sim's)")
     ap.add_argument("--ym-knee", type=float, help="knee offset [rad] (default: the sim's)")
     ap.add_argument("--kd", type=float, help="PD damping [N m s/rad] (default: the sim's)")
+    ap.add_argument("--contact", choices=("rigid", "penalty"),
+                    help="foot-ground contact (default: the sim's, rigid; sim_box2d/README.md)")
+    ap.add_argument("--substeps", type=int, help="Box2D steps per 1 ms tick (default: the sim's)")
     ap.add_argument("--out", type=Path, default=ROOT / "figures" / "sim" / "targets.json")
     a = ap.parse_args()
     if a.model is not None and not a.model.is_file():
@@ -96,6 +99,10 @@ def main() -> int:
     for key, v in (("r0", a.r0), ("y_m_knee", a.ym_knee), ("kd", a.kd)):
         if v is not None:
             SOURCE[key] = v
+    if a.contact is not None:
+        SOURCE["contact"] = a.contact
+    if a.substeps is not None:
+        SOURCE["substeps"] = a.substeps
     if a.ym_hip is not None:
         SOURCE["y_m_hip"] = a.ym_hip if a.ym_hip == "sym" else float(a.ym_hip)
 

@@ -34,12 +34,13 @@ LOG_COLUMNS = tuple(ffi.string(lib.cpg_sim_log_column(i)).decode() for i in rang
 _CHOICES = {
     "torso": {"locked": 1, "free": 0},
     "actuation": {"motor": lib.CPG_SIM_ACT_MOTOR, "torque": lib.CPG_SIM_ACT_TORQUE},
+    "contact": {"rigid": lib.CPG_SIM_CONTACT_RIGID, "penalty": lib.CPG_SIM_CONTACT_PENALTY},
 }
 # The numeric options are the cpg_sim_config fields of the same name, read from the cdef
 # (no hand-kept list), except those set through their own keyword or not at all.
 _CONFIG = dict(ffi.typeof("cpg_sim_config").fields)
 _NOT_NUMERIC = ("demo_csv", "model_file", "log", "adapt", "y_m_hip_symmetric", "torso_locked",
-                "actuation")
+                "actuation", "contact")
 _FIELDS = tuple(k for k in _CONFIG if k not in _NOT_NUMERIC)
 _INT_FIELDS = tuple(k for k in _FIELDS if _CONFIG[k].type.cname != "double")
 _INT_MAX = 2**31 - 1  # the C fields are int or unsigned
@@ -73,7 +74,8 @@ class Walk:
 class Sim:
     """One simulator instance. Keyword options as `sim_box2d --help` (SI units):
     omega0, K, adapt, r0, y_m_hip ('sym' or rad), y_m_knee, kp_hip, kp_knee, kd,
-    tau_max, torso ('locked'|'free'), actuation ('motor'|'torque'), seed, ...;
+    tau_max, torso ('locked'|'free'), actuation ('motor'|'torque'), contact
+    ('rigid'|'penalty'), substeps, contact_k, contact_c, contact_ct, seed, ...;
     paper=True starts from Table II exactly instead of the walking defaults."""
 
     def __init__(self, demo: Optional[Union[str, Path]] = None, model: Optional[Union[str, Path]] = None,

@@ -83,10 +83,11 @@ extern "C"
         double fall_hip_height;  ///< Fall if the hip goes below this [m].
         int log;                 ///< 1: keep the per-tick log in memory.
         int contact;             ///< cpg_sim_contact.
-        int substeps;            ///< Box2D steps of dt / substeps per controller tick [-].
-        double contact_k;        ///< Penalty ground stiffness [N/m].
-        double contact_c;        ///< Penalty normal damping [N s/m].
-        double contact_ct;       ///< Penalty tangential viscous coefficient [N s/m].
+        int substeps;      ///< Box2D steps of dt / substeps per controller tick; 0: 1 for rigid,
+                           ///< 8 for penalty [-].
+        double contact_k;  ///< Penalty ground stiffness [N/m].
+        double contact_c;  ///< Penalty normal damping [N s/m].
+        double contact_ct; ///< Penalty tangential viscous coefficient [N s/m].
     } cpg_sim_config;
 
     /// Instantaneous state.

@@ -44,9 +44,9 @@ void usage(FILE *f)
         "  --torso-mass KG --thigh-com M   model ablations (Table I: 1.0; COM 0.1 m from the hip)\n"
         "  --contact rigid|penalty  Box2D rigid foot contact (default) or a spring-damper\n"
         "                      ground: F_n = max(0, k d + c d'), friction -ct v capped at mu F_n\n"
-        "  --substeps N        Box2D steps per 1 ms tick (default 1; 8 for penalty, README)\n"
+        "  --substeps N        Box2D steps per 1 ms tick (default 0: 1 rigid, 8 penalty)\n"
         "  --contact-k N_PER_M --contact-c NS_PER_M --contact-ct NS_PER_M  penalty ground\n"
-        "                      (defaults 2e4, 100, 100)\n"
+        "                      (defaults 2e4, 100, 150)\n"
         "  --quiet             no progress line\n"
         "  --help              this text\n"
         "Exit status: 0 when the walk ran (a fall is a result: \"fell\" in the summary), 1 for an\n"
@@ -226,9 +226,9 @@ int main(int argc, char **argv)
         else if (a == "--substeps")
         {
             const double v = dval();
-            if (!(v >= 1 && v <= 1000 && v == static_cast<double>(static_cast<int>(v))))
+            if (!(v >= 0 && v <= 1000 && v == static_cast<double>(static_cast<int>(v))))
             {
-                std::fprintf(stderr, "sim_box2d: --substeps needs an integer in 1..1000\n");
+                std::fprintf(stderr, "sim_box2d: --substeps needs an integer in 0..1000\n");
                 return 2;
             }
             c.substeps = static_cast<int>(v);

@@ -72,14 +72,16 @@ extern "C"
         c.fall_hip_height = 0.25;
         c.log = 1;
         c.contact = CPG_SIM_CONTACT_RIGID;
-        c.substeps = 1;
+        c.substeps = 0; // auto: 1 for rigid, 8 for penalty
         // penalty ground (used only with CPG_SIM_CONTACT_PENALTY), chosen without walking:
         // k gives the 19.2 N robot on one foot a static sink of 0.96 mm (the middle of
         // 0.5-2 mm), c the geometric middle of PAPER.md 1.9's 50-200 N s/m (damping ratio 0.25
-        // of the robot on one foot), the same viscous coefficient tangentially
+        // of the robot on one foot); ct the largest tangential coefficient with a factor 2
+        // margin to the explicit stability limit h ct / m_eff < 2 at 8 substeps (h = 0.125 ms;
+        // m_eff = 0.0187 kg, the shank's effective mass at the foot about the knee)
         c.contact_k = 2.0e4;
         c.contact_c = 100.0;
-        c.contact_ct = 100.0;
+        c.contact_ct = 150.0;
         return c;
     }
 

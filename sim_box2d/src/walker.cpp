@@ -26,6 +26,7 @@ const size_t kLogCols = sizeof kLogColumns / sizeof kLogColumns[0];
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kPenaltySubsteps = 8; // automatic substeps of the penalty ground (README)
 
 cpg_scalar S(double v)
 {
@@ -125,7 +126,7 @@ void check_config(const cpg_sim_config &c)
             "finite and >= 0");
     require(c.contact == CPG_SIM_CONTACT_RIGID || c.contact == CPG_SIM_CONTACT_PENALTY, "contact",
             c.contact, "CPG_SIM_CONTACT_RIGID or CPG_SIM_CONTACT_PENALTY");
-    require(c.substeps >= 1 && c.substeps <= 1000, "substeps", c.substeps, "in 1..1000");
+    require(c.substeps >= 0 && c.substeps <= 1000, "substeps", c.substeps, "in 0..1000 (0: auto)");
     require(c.contact_k > 0.0 && std::isfinite(c.contact_k), "contact_k", c.contact_k,
             "finite and > 0 N/m");
     require(c.contact_c >= 0.0 && std::isfinite(c.contact_c), "contact_c", c.contact_c,
@@ -164,8 +165,9 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
     bp_.velocity_iterations = cfg.velocity_iterations;
     bp_.position_iterations = cfg.position_iterations;
     bp_.dt = cfg.dt;
-    bp_.substeps = cfg.substeps;
     bp_.penalty = cfg.contact == CPG_SIM_CONTACT_PENALTY;
+    // the penalty ground needs substeps: at 1 ms its damping on the 0.05 kg shank is unstable
+    bp_.substeps = cfg.substeps > 0 ? cfg.substeps : (bp_.penalty ? kPenaltySubsteps : 1);
     bp_.contact_k = cfg.contact_k;
     bp_.contact_c = cfg.contact_c;
     bp_.contact_ct = cfg.contact_ct;

@@ -6,6 +6,7 @@
 #include "learn.hpp"
 #include "walker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -255,6 +256,50 @@ int test_model_file()
     std::remove(path.c_str());
     return 0;
 }
+// Penalty ground: the robot held standing on straight legs settles with each foot carrying
+// half the weight, so each sinks m g / (2 k) (0.48 mm at the defaults), and two identical runs
+// give the same trajectory bit for bit.
+int test_penalty_stand()
+{
+    cpgsim::BipedParams p;
+    p.penalty = true;
+    p.substeps = 8;
+    double y_end[2] = {0.0, 0.0};
+    for (int run = 0; run < 2; ++run)
+    {
+        cpgsim::Biped b(p, 0.0, 0.0);
+        const auto q0 = b.joint_angles();
+        double d_max = 0.0;
+        for (int k = 0; k < 2000; ++k)
+        {
+            const auto q = b.joint_angles();
+            const auto qd = b.joint_speeds();
+            std::array<double, 4> tau{};
+            for (size_t j = 0; j < 4; ++j) // stiff hold of the standing posture
+                tau[j] = std::max(-3.0, std::min(3.0, 30.0 * (q0[j] - q[j]) - 0.5 * qd[j]));
+            b.set_torques(tau);
+            b.step();
+            d_max = std::max({d_max, b.foot_penetration(0), b.foot_penetration(1)});
+            ENSURE(!b.non_foot_contact());
+        }
+        const double d_static = b.total_mass() * p.gravity / (2.0 * p.contact_k);
+        std::printf("  penalty stand: sink %.4f / %.4f mm (static %.4f mm), max %.4f mm\n",
+                    1e3 * b.foot_penetration(0), 1e3 * b.foot_penetration(1), 1e3 * d_static,
+                    1e3 * d_max);
+        for (int leg = 0; leg < 2; ++leg)
+        {
+            ENSURE_NEAR(b.foot_penetration(leg), d_static, 0.05 * d_static);
+            ENSURE(b.foot_contacts()[static_cast<size_t>(leg)]);
+        }
+        ENSURE(d_max < 0.003); // the landing from rest overshoots by less than a few mm
+        if (run == 0)
+            y_end[0] = b.hip_y();
+        else
+            y_end[1] = b.hip_y();
+    }
+    ENSURE(y_end[0] == y_end[1]);
+    return 0;
+}
 } // namespace
 
 int main(int argc, char **argv)
@@ -277,6 +322,7 @@ int main(int argc, char **argv)
         {"deterministic", test_deterministic},
         {"learning", test_learning},
         {"model_file", test_model_file},
+        {"penalty_stand", test_penalty_stand},
     };
     for (const auto &t : tests)
     {

@@ -189,3 +189,24 @@ def test_random_options_never_crash_the_process(opts, iterations):
     except (ValueError, sim.SimError):  # refused, or the controller stopped on a bad number
         return
     assert s.summary()["duration_s"] >= 0.0
+
+
+def test_penalty_ground_is_deterministic_and_stands_on_a_shallow_sink():
+    # --contact penalty (sim_box2d/README.md): spring-damper ground. Same inputs, same log bit
+    # for bit; while the start-up move stands on one foot (first 0.4 s) that foot sinks by
+    # the weight over k (m g / k = 0.96 mm at k = 2e4 N/m), never more than a few mm
+    a = _walk(3.0, contact="penalty")
+    b = _walk(3.0, contact="penalty")
+    assert a.summary["params"]["contact"] == "penalty"
+    assert a.summary["params"]["substeps"] == 8  # the automatic choice for penalty
+    for col in sim.LOG_COLUMNS:
+        assert np.array_equal(a.log[col], b.log[col]), col
+    assert not a.summary["fell"], a.summary["fall_reason"]
+    k = a.summary["params"]["contact_k_N_per_m"]
+    m = a.summary["params"]["total_mass_kg"]
+    early = (a.log["t"] > 0.01) & (a.log["t"] < 0.4)
+    sink_l, sink_r = (0.01 - a.log[c][early] for c in ("foot_ly", "foot_ry"))
+    assert max(sink_l.max(), sink_r.max()) < 0.003
+    single = np.concatenate([sink_l[sink_r < 0.0], sink_r[sink_l < 0.0]])
+    assert len(single) > 100  # the start-up move lifts one foot for > 0.1 s
+    assert np.median(single) == pytest.approx(m * 9.81 / k, rel=0.1)
