@@ -42,18 +42,10 @@
 /* the learned model (python -m cpg export-header), one header per kernel count */
 #if FW_N_BASIS == 25
 #include "fw_model25.h"
-#define FW_MODEL_H FW_MODEL25_H
-#define FW_MODEL_ALPHA_Z FW_MODEL25_ALPHA_Z
-#define FW_MODEL_BETA_Z FW_MODEL25_BETA_Z
-#define FW_W_HIP fw_model25_w_hip
-#define FW_W_KNEE fw_model25_w_knee
+#define fw_model_apply fw_model25_apply
 #elif FW_N_BASIS == 50
 #include "fw_model50.h"
-#define FW_MODEL_H FW_MODEL50_H
-#define FW_MODEL_ALPHA_Z FW_MODEL50_ALPHA_Z
-#define FW_MODEL_BETA_Z FW_MODEL50_BETA_Z
-#define FW_W_HIP fw_model50_w_hip
-#define FW_W_KNEE fw_model50_w_knee
+#define fw_model_apply fw_model50_apply
 #else
 #error "FW_N_BASIS must be 25 or 50 (data/fw_model25.h, data/fw_model50.h)"
 #endif
@@ -93,16 +85,8 @@ static uint32_t fw_elapsed(uint32_t c0, uint32_t c1)
 static int fw_init(void)
 {
     cpg_controller_def def = cpg_controller_default_def();
-    def.lwr.n_basis = FW_N_BASIS;
-    def.lwr.h = FW_MODEL_H; /* kernels and DMP gains as learned */
+    fw_model_apply(&def); /* kernels, DMP gains and weights as learned (copied by init) */
     def.lwr.learn = FW_LEARN != 0;
-    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
-    {
-        def.dmp[t].alpha_z = FW_MODEL_ALPHA_Z;
-        def.dmp[t].beta_z = FW_MODEL_BETA_Z;
-    }
-    def.weights[CPG_TYPE_HIP] = FW_W_HIP; /* copied into storage by init */
-    def.weights[CPG_TYPE_KNEE] = FW_W_KNEE;
     return (int)cpg_controller_init(&fw_ctl, &def, fw_storage,
                                     sizeof fw_storage / sizeof fw_storage[0]);
 }

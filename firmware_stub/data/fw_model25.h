@@ -61,4 +61,20 @@ static const cpg_scalar fw_model25_w_knee[2 * FW_MODEL25_N_BASIS] = {
     CPG_S(-2.0951767), CPG_S(1.86569214),
 };
 
+/// Writes the learned part of a controller def: kernels (n_basis, kernel,
+/// h), DMP gains and weights. Call after cpg_controller_default_def().
+static inline void fw_model25_apply(cpg_controller_def *def)
+{
+    def->lwr.n_basis = FW_MODEL25_N_BASIS;
+    def->lwr.kernel = FW_MODEL25_KERNEL;
+    def->lwr.h = FW_MODEL25_H;
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        def->dmp[t].alpha_z = FW_MODEL25_ALPHA_Z;
+        def->dmp[t].beta_z = FW_MODEL25_BETA_Z;
+    }
+    def->weights[CPG_TYPE_HIP] = fw_model25_w_hip;
+    def->weights[CPG_TYPE_KNEE] = fw_model25_w_knee;
+}
+
 #endif /* FW_MODEL25_HEADER_GUARD */

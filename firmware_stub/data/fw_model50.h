@@ -85,4 +85,20 @@ static const cpg_scalar fw_model50_w_knee[2 * FW_MODEL50_N_BASIS] = {
     CPG_S(-2.10102463), CPG_S(1.97473145), CPG_S(-1.75560188), CPG_S(3.71689606),
 };
 
+/// Writes the learned part of a controller def: kernels (n_basis, kernel,
+/// h), DMP gains and weights. Call after cpg_controller_default_def().
+static inline void fw_model50_apply(cpg_controller_def *def)
+{
+    def->lwr.n_basis = FW_MODEL50_N_BASIS;
+    def->lwr.kernel = FW_MODEL50_KERNEL;
+    def->lwr.h = FW_MODEL50_H;
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        def->dmp[t].alpha_z = FW_MODEL50_ALPHA_Z;
+        def->dmp[t].beta_z = FW_MODEL50_BETA_Z;
+    }
+    def->weights[CPG_TYPE_HIP] = fw_model50_w_hip;
+    def->weights[CPG_TYPE_KNEE] = fw_model50_w_knee;
+}
+
 #endif /* FW_MODEL50_HEADER_GUARD */

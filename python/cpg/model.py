@@ -203,7 +203,8 @@ class Model:
         ``_PERIOD_S``, ``_OMEGA_DEMO``, ``_Y_M_HIP``, ``_Y_M_KNEE`` (cpg_scalar
         literals through CPG_S, so the header serves both builds) and the arrays
         ``static const cpg_scalar <prefix>_w_hip[2 N]``, ``<prefix>_w_knee``,
-        ready for cpg_controller_def.weights.
+        ready for cpg_controller_def.weights, and ``<prefix>_apply(def)``, which
+        writes all of them into a cpg_controller_def (one place, not one per caller).
         """
         self.validate()
         if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", prefix):
@@ -242,6 +243,22 @@ class Model:
             for i in range(0, w.size, 4):
                 out.append("    " + ", ".join(lit(x) for x in w[i:i + 4]) + ",")
             out.append("};")
+        out += ["",
+                "/// Writes the learned part of a controller def: kernels (n_basis, kernel,",
+                "/// h), DMP gains and weights. Call after cpg_controller_default_def().",
+                f"static inline void {prefix}_apply(cpg_controller_def *def)",
+                "{",
+                f"    def->lwr.n_basis = {P}_N_BASIS;",
+                f"    def->lwr.kernel = {P}_KERNEL;",
+                f"    def->lwr.h = {P}_H;",
+                "    for (int t = 0; t < CPG_TYPE_COUNT; ++t)",
+                "    {",
+                f"        def->dmp[t].alpha_z = {P}_ALPHA_Z;",
+                f"        def->dmp[t].beta_z = {P}_BETA_Z;",
+                "    }",
+                f"    def->weights[CPG_TYPE_HIP] = {prefix}_w_hip;",
+                f"    def->weights[CPG_TYPE_KNEE] = {prefix}_w_knee;",
+                "}"]
         out += ["", f"#endif /* {P}_HEADER_GUARD */", ""]
         return "\n".join(out)
 

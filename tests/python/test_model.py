@@ -103,16 +103,17 @@ def test_exported_header_compiles_and_matches(tmp_path, fixed):
         '#include <stdio.h>\n#include "model.h"\n'
         "int main(void)\n{\n"
         "    cpg_controller_def d = cpg_controller_default_def();\n"
-        "    d.lwr.n_basis = GAIT_MODEL_N_BASIS;\n    d.lwr.kernel = GAIT_MODEL_KERNEL;\n"
-        "    d.lwr.h = GAIT_MODEL_H;\n    d.weights[CPG_TYPE_HIP] = gait_model_w_hip;\n"
-        "    d.weights[CPG_TYPE_KNEE] = gait_model_w_knee;\n"
-        "    d.dmp[0].alpha_z = GAIT_MODEL_ALPHA_Z;\n    d.dmp[0].beta_z = GAIT_MODEL_BETA_Z;\n"
+        "    gait_model_apply(&d);\n"
         "    for (int i = 0; i < 2 * GAIT_MODEL_N_BASIS; ++i)\n"
         '        printf("%.9g %.9g\\n", (double)cpg_scalar_to_float(gait_model_w_hip[i]),\n'
         "               (double)cpg_scalar_to_float(gait_model_w_knee[i]));\n"
         '    printf("%.9g %.9g\\n", (double)cpg_scalar_to_float(GAIT_MODEL_Y_M_KNEE),\n'
         "           (double)cpg_scalar_to_float(GAIT_MODEL_PERIOD_S));\n"
-        "    return d.weights[0] == NULL;\n}\n")
+        "    return !(d.lwr.n_basis == GAIT_MODEL_N_BASIS && d.lwr.kernel == GAIT_MODEL_KERNEL &&\n"
+        "             d.lwr.h == GAIT_MODEL_H && d.dmp[1].alpha_z == GAIT_MODEL_ALPHA_Z &&\n"
+        "             d.dmp[1].beta_z == GAIT_MODEL_BETA_Z &&\n"
+        "             d.weights[CPG_TYPE_HIP] == gait_model_w_hip &&\n"
+        "             d.weights[CPG_TYPE_KNEE] == gait_model_w_knee);\n}\n")
     flags = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror", "-Wdouble-promotion",
              "-Wconversion", "-I", str(REPO / "libcpg" / "include")]
     if fixed:
