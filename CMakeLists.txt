@@ -8,6 +8,7 @@ else()
 endif()
 
 option(CPG_FIXED_POINT "Build libcpg with Q16.16 fixed-point scalars" OFF)
+option(CPG_ONLINE_LEARNING "Compile the controller's on-line learning path (OFF saves ~0.9 KB of flash)" ON)
 option(CPG_BUILD_TESTS "Build the C tests" ${CPG_TOP_LEVEL})
 if(CMAKE_CROSSCOMPILING)
   set(_cpg_sim_default OFF)

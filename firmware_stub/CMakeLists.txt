@@ -79,9 +79,11 @@ function(cpg_fw_image name n_basis learn)
 endfunction()
 
 cpg_fw_image(cpg_fw 25 0)
-cpg_fw_image(cpg_fw_n25_learn 25 1)
 cpg_fw_image(cpg_fw_n50 50 0)
-cpg_fw_image(cpg_fw_n50_learn 50 1)
+if(CPG_ONLINE_LEARNING)
+  cpg_fw_image(cpg_fw_n25_learn 25 1)
+  cpg_fw_image(cpg_fw_n50_learn 50 1)
+endif()
 
 # per-primitive costs (bench_firmware.sh)
 add_executable(cpg_fw_ops ops_bench.c hal_replay.c mps2/startup.c)

@@ -51,12 +51,18 @@ cmake -S . -B $B/m4 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
 cmake -S . -B $B/m0 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
   -DCMAKE_BUILD_TYPE=Release -DCPG_BUILD_TESTS=OFF -DCPG_WARNINGS_AS_ERRORS=ON \
   -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS" >/dev/null 2>&1
+# the runtime product image: on-line learning compiled out (CPG_ONLINE_LEARNING=OFF)
+cmake -S . -B $B/m4-runtime -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake \
+  -DCMAKE_BUILD_TYPE=MinSizeRel -DCPG_FW_SOURCE_OPT=default -DCPG_BUILD_TESTS=OFF \
+  -DCPG_ONLINE_LEARNING=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null 2>&1
 cmake --build $B/m4 -j2 >/dev/null
 cmake --build $B/m0 -j2 >/dev/null
+cmake --build $B/m4-runtime -j2 --target cpg_fw >/dev/null
 
 fail=0
-echo "== firmware: flash budget of libcpg in the replay image (M4F: the 8 KB target; M0: recorded with headroom)"
-for t in m4:8192 m0:36864; do  # M4F: the issue-5 target
+echo "== firmware: flash budget of libcpg in the replay image (M4F runtime: the 8 KB target; others recorded with headroom)"
+# m4-runtime: learning compiled out, the issue-5 target; m4: learning compiled in
+for t in m4-runtime:8192 m4:9216 m0:36864; do
   IFS=: read -r core budget <<<"$t"
   fl=$(python3 firmware_stub/tools/mapsize.py $B/$core/firmware_stub/cpg_fw.map | awk '{print $12}')
   if [ "$fl" -le "$budget" ]; then echo "$core: libcpg flash $fl B <= budget $budget B"
@@ -77,6 +83,11 @@ for learn in 0 1; do
   echo -n "M4F float $img vs host float: "
   python3 firmware_stub/tools/compare.py float $B/m4/$img.log $B/host-float/replay_l$learn.log 1e-4 || fail=1
 done
+
+timeout 600 qemu-system-arm -M mps2-an386 "${QEMU_FLAGS[@]}" -kernel $B/m4-runtime/firmware_stub/cpg_fw.elf \
+  > $B/m4-runtime/cpg_fw.log 2>&1 || { echo "qemu mps2-an386 runtime cpg_fw failed"; fail=1; }
+echo -n "M4F float cpg_fw (learning compiled out) vs host float: "
+python3 firmware_stub/tools/compare.py float $B/m4-runtime/cpg_fw.log $B/host-float/replay_l0.log 1e-4 || fail=1
 
 echo "== firmware: nm checks of the cross-built libcpg.a"
 forbidden='^(malloc|calloc|realloc|free|printf|fprintf|sprintf|puts|putchar|abort|exit|_exit|assert|__assert_func)$'

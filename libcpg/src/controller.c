@@ -4,6 +4,13 @@
 
 #include <string.h>
 
+/* CPG_ONLINE_LEARNING=0 (CMake option CPG_ONLINE_LEARNING=OFF) compiles the
+ * on-line learning path out of the tick (about 0.9 KB of flash on a Cortex-M4F);
+ * a def with lwr.learn = true is then CPG_ERR_ARG. */
+#if !defined(CPG_ONLINE_LEARNING)
+#define CPG_ONLINE_LEARNING 1
+#endif
+
 /* Pre-run grid for placing the DMPs on their limit cycle: phase steps per period. */
 #define CYCLE_STEPS 1000
 #define CYCLE_PERIODS 3
@@ -47,6 +54,8 @@ cpg_controller_def cpg_controller_default_def(void)
     d.startup_knee_lift = CPG_S(0.4);
     d.startup_timeout = CPG_S(0.5);
     d.startup_leg = CPG_LEG_LEFT;
+    d.phase_coupling = CPG_S(0.0); /* the paper's reset-only network */
+    d.phase_error_max = CPG_S(0.5);
     d.q_limit = CPG_S(6.28318530717959);
     d.dt_max = CPG_S(0.02);
     d.internal_cookie = CPG_COOKIE;
@@ -129,6 +138,11 @@ static bool controller_def_valid(const cpg_controller_def *d)
             return false;
     if (d->startup_leg != CPG_LEG_LEFT && d->startup_leg != CPG_LEG_RIGHT)
         return false;
+    /* k_c dt_max <= 1: the relaxation toward the robot phase cannot overshoot
+     * in one tick, and a shift never exceeds phase_error_max */
+    if (d->phase_coupling < CPG_S(0.0) || cpg_mul(d->phase_coupling, d->dt_max) > CPG_S(1.0) ||
+        d->phase_error_max <= CPG_S(0.0) || d->phase_error_max > CPG_PI)
+        return false;
     return d->startup_duration >= CPG_S(0.0) && d->startup_timeout >= CPG_S(0.0) &&
            d->q_limit > CPG_S(0.0) && d->dt_max > CPG_S(0.0);
 }
@@ -139,10 +153,11 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     CPG_CHECK(ctl != NULL && def != NULL && storage != NULL, CPG_ERR_ARG);
     CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
     if (!cpg_isfinite(def->startup_duration) || !cpg_isfinite(def->startup_knee_lift) ||
-        !cpg_isfinite(def->startup_timeout) || !cpg_isfinite(def->q_limit) ||
+        !cpg_isfinite(def->startup_timeout) || !cpg_isfinite(def->phase_coupling) ||
+        !cpg_isfinite(def->phase_error_max) || !cpg_isfinite(def->q_limit) ||
         !cpg_isfinite(def->dt_max))
         return CPG_ERR_NUMERIC;
-    if (!controller_def_valid(def))
+    if (!controller_def_valid(def) || (def->lwr.learn && !CPG_ONLINE_LEARNING))
         return CPG_ERR_ARG;
     const size_t per = cpg_lwr_storage_len(def->lwr.n_basis, def->lwr.learn);
     if (per == 0)
@@ -167,6 +182,8 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     c.def.startup_knee_lift = def->startup_knee_lift;
     c.def.startup_timeout = def->startup_timeout;
     c.def.startup_leg = def->startup_leg;
+    c.def.phase_coupling = def->phase_coupling;
+    c.def.phase_error_max = def->phase_error_max;
     c.def.q_limit = def->q_limit;
     c.def.dt_max = def->dt_max;
     c.def.learn = def->lwr.learn;
@@ -254,6 +271,29 @@ static void controller_enter_walk(cpg_controller *ctl, int leg)
         ctl->teach_z[j] = ctl->cycle_z[t][ph];
     }
     ctl->mode = CPG_MODE_WALK;
+}
+
+/* Phase coupling: shift every phase by k_c dt clamp(dphi_r), dphi_r the
+ * stance hip's tracking error over the slope of its pattern (q_des, qd_des of
+ * the last tick; dq_des/dphi = qd_des / omega_hat). |shift| <= phase_error_max
+ * <= pi because k_c dt <= 1; the legs stay pi apart. */
+static void controller_phase_couple(cpg_controller *ctl, const cpg_sensors *in, cpg_scalar dt)
+{
+    const cpg_controller_kept *d = &ctl->def;
+    const int leg = ctl->gait.stance_leg;
+    if (leg == CPG_LEG_NONE)
+        return;
+    const int j = leg == CPG_LEG_LEFT ? CPG_JOINT_L_HIP : CPG_JOINT_R_HIP;
+    const cpg_scalar sign = d->sign[CPG_TYPE_HIP];
+    const cpg_scalar slope_w = cpg_mul(sign, ctl->dmp[j].ydot); /* dq_des/dphi * omega_hat */
+    if (cpg_abs(slope_w) < cpg_mul(CPG_S(0.05), ctl->gait.omega_hat))
+        return; /* near a turning point the estimate is ill-conditioned */
+    const cpg_scalar err = cpg_sub(in->q[j], cpg_mul(sign, ctl->dmp[j].y));
+    const cpg_scalar dphi_r = cpg_clamp(cpg_div(cpg_mul(err, ctl->gait.omega_hat), slope_w),
+                                        cpg_neg(d->phase_error_max), d->phase_error_max);
+    const cpg_scalar shift = cpg_mul(cpg_mul(d->phase_coupling, dphi_r), dt);
+    for (int k = 0; k < CPG_JOINT_COUNT; ++k)
+        ctl->gait.osc[k].phi = cpg_wrap_2pi(cpg_add(ctl->gait.osc[k].phi, shift));
 }
 
 /* Start-up: true when the CPG should take over (touchdown of the lifted leading
@@ -355,7 +395,10 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
     if (ctl->mode == CPG_MODE_WALK && s == CPG_OK)
     {
         cpg_gait_event ev;
+        ev.heel_strike = CPG_LEG_NONE;
         s = cpg_gait_step(&ctl->gait, sensors->contact, dt, &ev);
+        if (s == CPG_OK && ev.heel_strike == CPG_LEG_NONE && ctl->def.phase_coupling > CPG_S(0.0))
+            controller_phase_couple(ctl, sensors, dt);
         if (ev.heel_strike != CPG_LEG_NONE)
         {
             out->heel_strike = ev.heel_strike;
@@ -386,7 +429,7 @@ cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *sensors, 
             out->qd_des[j] = cpg_mul(sign, ctl->dmp[j].ydot);
             if (j >= n_des)
                 n_des = j + 1;
-            if (s == CPG_OK && ctl->def.learn)
+            if (CPG_ONLINE_LEARNING && s == CPG_OK && ctl->def.learn)
             {
                 /* kinesthetic teaching: the measured motion is the demonstration */
                 /* the teacher is the joint's DMP (same def and offset) with its own z */

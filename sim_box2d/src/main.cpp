@@ -37,6 +37,8 @@ void usage(FILE *f)
         "  --r0 R --ym-hip RAD|sym --ym-knee RAD --kp-hip G --kp-knee G --kd G   CPG/PD\n"
         "                      (defaults 0.7, sym, 0.35, 8, 6, 0.2; sym centres the heel-strike "
         "posture)\n"
+        "  --phase-coupling K_C  pull the CPG phase toward the robot's (stance hip) between\n"
+        "                      heel strikes, k_c [1/s] (default 0 = off, the paper's reset only)\n"
         "  --startup S --knee-lift RAD --startup-timeout S   start-up move (0.5, 0.4, 0.5)\n"
         "  --refractory S      ignore heel strikes closer than S to the previous (0.1)\n"
         "  --init-hip RAD --init-knee RAD   standing posture, robot convention (0, 0)\n"
@@ -176,6 +178,8 @@ int main(int argc, char **argv)
             c.kp_knee = dval();
         else if (a == "--kd")
             c.kd = dval();
+        else if (a == "--phase-coupling")
+            c.phase_coupling = dval();
         else if (a == "--startup")
             c.startup_duration = dval();
         else if (a == "--refractory")

@@ -50,6 +50,7 @@ extern "C"
         c.kp_hip = 8.0;
         c.kp_knee = 6.0;
         c.kd = 0.2; // Table II: 0.05 (see cpg_sim_paper_config)
+        c.phase_coupling = 0.0;
         c.tau_max = 3.0;
         c.torso_locked = 1;
         c.actuation = CPG_SIM_ACT_MOTOR;

@@ -105,6 +105,9 @@ void check_config(const cpg_sim_config &c)
     require(c.kp_knee >= 0.0 && std::isfinite(c.kp_knee), "kp_knee", c.kp_knee,
             "finite and >= 0 N m/rad");
     require(c.kd >= 0.0 && std::isfinite(c.kd), "kd", c.kd, "finite and >= 0 N m s/rad");
+    // the controller's bound k_c dt_max <= 1 (dt_max 0.02 s)
+    require(c.phase_coupling >= 0.0 && c.phase_coupling <= 50.0, "phase_coupling", c.phase_coupling,
+            "in [0, 50] 1/s");
     require(c.actuation == CPG_SIM_ACT_MOTOR || c.actuation == CPG_SIM_ACT_TORQUE, "actuation",
             c.actuation, "CPG_SIM_ACT_MOTOR or CPG_SIM_ACT_TORQUE");
     require(c.init_noise >= 0.0 && std::isfinite(c.init_noise), "init_noise", c.init_noise,
@@ -209,6 +212,7 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
         def.pd[t].kd = S(cfg.kd);
         def.pd[t].tau_max = S(cfg.tau_max);
     }
+    def.phase_coupling = S(cfg.phase_coupling);
     def.startup_duration = S(cfg.startup_duration);
     def.startup_knee_lift = S(cfg.startup_knee_lift);
     def.startup_timeout = S(cfg.startup_timeout);
@@ -566,6 +570,7 @@ std::string Walker::summary_json() const
       << ", \"y_m_hip_symmetric\": " << (cfg_.y_m_hip_symmetric ? "true" : "false")
       << ", \"y_m_knee\": " << jnum(cfg_.y_m_knee) << ", \"kp_hip\": " << jnum(cfg_.kp_hip)
       << ", \"kp_knee\": " << jnum(cfg_.kp_knee) << ", \"kd\": " << jnum(cfg_.kd)
+      << ", \"phase_coupling_per_s\": " << jnum(cfg_.phase_coupling)
       << ", \"tau_max_Nm\": " << jnum(cfg_.tau_max)
       << ", \"torso\": " << (cfg_.torso_locked ? "\"locked\"" : "\"free\"")
       << ", \"actuation\": " << (cfg_.actuation == CPG_SIM_ACT_MOTOR ? "\"motor\"" : "\"torque\"")

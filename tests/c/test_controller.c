@@ -356,11 +356,23 @@ static int test_controller_bad_defs(void)
     bad.internal_cookie = 7;
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_ARG);
     CPG_ENSURE(cpg_test_asserts == a0 + 4);
-    for (int k = 0; k < 14; ++k)
+    for (int k = 0; k < 18; ++k)
     {
         bad = d;
         switch (k)
         {
+        case 14:
+            bad.phase_coupling = S(-1.0);
+            break;
+        case 15:
+            bad.phase_coupling = S(60.0); /* k_c dt_max = 1.2 > 1 */
+            break;
+        case 16:
+            bad.phase_error_max = S(0.0);
+            break;
+        case 17:
+            bad.phase_error_max = S(3.2); /* > pi */
+            break;
         case 0:
             bad.sign[CPG_TYPE_HIP] = S(0.5);
             break;
@@ -426,6 +438,12 @@ static int test_controller_bad_defs(void)
     bad = d;
     bad.q_limit = cpg_test_inf();
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
+    bad = d;
+    bad.phase_coupling = cpg_test_nan();
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
+    bad = d;
+    bad.phase_error_max = cpg_test_inf();
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, w_nan, 2 * NB),
                          CPG_ERR_NUMERIC);
 #endif
@@ -463,6 +481,99 @@ static int test_controller_bad_defs(void)
     CPG_ENSURE_NEAR(D(ctl.cycle_y[CPG_TYPE_KNEE][0]) - D(d.dmp[1].y_m),
                     0.5 * (D(y_before) - D(d.dmp[1].y_m)), 1e-3);
     cpg_controller_reset(NULL); /* must not crash */
+    return 0;
+}
+
+/* Phase coupling (k_c > 0): with the stance hip measured where the pattern
+ * will be Delta of phase later, q = q_des + (dq_des/dphi) Delta, one tick
+ * advances every phase by k_c dt Delta more than the uncoupled controller
+ * (first order in Delta, exact here because q is built from the slope); a
+ * larger Delta is clamped to phase_error_max; the legs stay pi apart; no
+ * shift before the first heel strike (no stance leg), none at k_c = 0, none
+ * near a turning point of the hip pattern. Tolerance: float 2e-6 rad (a few
+ * roundings of phases near 2 pi), Q16.16 4 LSB (the shift itself is ~4e-4
+ * rad, 26 LSB, and the division by the slope rounds). */
+static int test_controller_phase_coupling(void)
+{
+#if defined(CPG_FIXED_POINT)
+    const double tol = 6e-5;
+#else
+    const double tol = 2e-6;
+#endif
+    const double kc = 10.0, dmax = 0.5;
+    cpg_controller_def d0 = walk_def(false), d1 = walk_def(false);
+    d1.phase_coupling = S(kc);
+    d1.phase_error_max = S(dmax);
+    static cpg_scalar st0[CPG_CONTROLLER_STORAGE_LEN(NB, 0)],
+        st1[CPG_CONTROLLER_STORAGE_LEN(NB, 0)];
+    cpg_controller c0, c1;
+    CPG_ENSURE_OK(cpg_controller_init(&c0, &d0, st0, sizeof st0 / sizeof st0[0]));
+    CPG_ENSURE_OK(cpg_controller_init(&c1, &d1, st1, sizeof st1 / sizeof st1[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output o0, o1;
+    /* before any heel strike there is no stance leg: no shift, whatever the error */
+    in.q[CPG_JOINT_L_HIP] = S(0.3);
+    in.q[CPG_JOINT_R_HIP] = S(-0.3);
+    CPG_ENSURE_OK(cpg_controller_tick(&c0, &in, S(DT), &o0));
+    CPG_ENSURE_OK(cpg_controller_tick(&c1, &in, S(DT), &o1));
+    CPG_ENSURE(c1.gait.stance_leg == CPG_LEG_NONE && o0.phi[0] == o1.phi[0]);
+    /* a left heel strike (contacts of the synthetic walk, left first) */
+    long i = 0;
+    for (; c1.gait.stance_leg == CPG_LEG_NONE; ++i)
+    {
+        contacts(i, in.contact);
+        CPG_ENSURE_OK(cpg_controller_tick(&c0, &in, S(DT), &o0));
+        CPG_ENSURE_OK(cpg_controller_tick(&c1, &in, S(DT), &o1));
+    }
+    CPG_ENSURE(c1.gait.stance_leg == CPG_LEG_LEFT);
+    int shifted = 0, clamped = 0, skipped = 0;
+    for (int n = 0; n < 300; ++n, ++i)
+    {
+        contacts(i + 1, in.contact); /* keep the contacts of the walk (no new strike here) */
+        in.contact[0] = true;
+        in.contact[1] = false;
+        /* both controllers at the same phase and state: copy c1's into c0 */
+        memcpy(st0, st1, sizeof st0);
+        c0.gait = c1.gait;
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+            c0.dmp[j] = c1.dmp[j];
+        const int j = CPG_JOINT_L_HIP;
+        const double sign = D(d1.sign[CPG_TYPE_HIP]);
+        const double slope = sign * D(c1.dmp[j].ydot) / D(c1.gait.omega_hat); /* dq_des/dphi */
+        const double delta = (n % 3 == 2) ? 2.0 : 0.05; /* every third tick beyond the clamp */
+        in.q[j] = S(sign * D(c1.dmp[j].y) + slope * delta);
+        CPG_ENSURE_OK(cpg_controller_tick(&c0, &in, S(DT), &o0));
+        CPG_ENSURE_OK(cpg_controller_tick(&c1, &in, S(DT), &o1));
+        CPG_ENSURE(o1.heel_strike == CPG_LEG_NONE);
+        double dphi = D(o1.phi[0]) - D(o0.phi[0]);
+        dphi -= 6.283185307179586 * floor(dphi / 6.283185307179586 + 0.5);
+        double expect = 0.0;
+        if (fabs(slope) >= 0.05 + 1e-3)
+            expect = kc * DT * fmin(delta, dmax);
+        else if (fabs(slope) > 0.05 - 1e-3)
+            continue; /* at the threshold either answer is right */
+        CPG_ENSURE_NEAR(dphi, expect, tol);
+        if (expect == 0.0)
+            ++skipped;
+        else if (delta > dmax)
+            ++clamped;
+        else
+            ++shifted;
+        /* the legs stay pi apart: exact in Q16.16 (integer adds); in float each
+         * tick rounds each phase (< 2 pi: half an ulp, 2.4e-7 rad) in the
+         * oscillator step and in the shift, so the worst case grows by 1e-6 a tick */
+        double legs = D(o1.phi[0]) - D(o1.phi[2]);
+        legs -= 6.283185307179586 * floor(legs / 6.283185307179586);
+#if defined(CPG_FIXED_POINT)
+        CPG_ENSURE_NEAR(legs, 3.141592653589793, 2 * TOL_LSB);
+#else
+        CPG_ENSURE_NEAR(legs, 3.141592653589793, 1e-6 * (n + 2));
+#endif
+    }
+    printf("     coupled ticks: %d shifted, %d clamped, %d near a turning point\n", shifted,
+           clamped, skipped);
+    CPG_ENSURE(shifted > 50 && clamped > 20 && skipped > 0);
     return 0;
 }
 
@@ -691,6 +802,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_bad_sensors);
     CPG_RUN(test_controller_bad_defs);
     CPG_RUN(test_controller_fault_mode);
+    CPG_RUN(test_controller_phase_coupling);
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_online_learning);
     CPG_RUN(test_controller_determinism);

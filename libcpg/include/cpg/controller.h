@@ -21,6 +21,15 @@
 /// With startup_duration = 0 the CPG runs from the first tick, its DMPs placed
 /// on their limit cycle.
 ///
+/// Phase coupling (phase_coupling = k_c > 0; a deviation from the paper, off by
+/// default; PAPER.md 4.5, sim_box2d/README.md has the evidence): between heel
+/// strikes the oscillators are pulled toward the robot's own phase,
+///   phi' = omega_hat + k_c clamp(dphi_r, +-phase_error_max),
+///   dphi_r = (q - q_des) / (dq_des/dphi)   of the stance hip,
+/// the phase at which the pattern would have the stance hip where it is
+/// (first order; skipped where |dq_des/dphi| < 0.05 rad per rad). The heel-strike
+/// reset (18) and the frequency update (19, 20) are unchanged.
+///
 /// On-line learning (learn = true): each tick also treats the measured joint
 /// motion as a demonstration (kinesthetic teaching) and runs one RLS update of
 /// the joint type's regressor per joint.
@@ -37,6 +46,8 @@
 /// | startup_knee_lift| 0.4              | rad   |
 /// | startup_timeout  | 0.5              | s     |
 /// | startup_leg      | CPG_LEG_LEFT     | -     |
+/// | phase_coupling   | 0 (off)          | 1/s   |
+/// | phase_error_max  | 0.5              | rad   |
 /// | q_limit          | 2 pi             | rad   |
 /// | dt_max           | 0.02             | s     |
 ///
@@ -107,9 +118,11 @@ typedef struct cpg_controller_def
     cpg_scalar startup_knee_lift;    ///< Extra flexion of the leading knee mid-move [rad].
     cpg_scalar startup_timeout;      ///< Wait for touchdown after the move, >= 0 [s].
     int startup_leg;                 ///< Leading leg (cpg_leg).
-    cpg_scalar q_limit;              ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
-    cpg_scalar dt_max;               ///< Largest accepted dt, > 0 [s].
-    uint32_t internal_cookie;        ///< Set by cpg_controller_default_def(); do not touch.
+    cpg_scalar phase_coupling; ///< k_c of the phase coupling, >= 0, k_c dt_max <= 1, 0 = off [1/s].
+    cpg_scalar phase_error_max; ///< Clamp of the robot-phase error, in (0, pi] [rad].
+    cpg_scalar q_limit;         ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
+    cpg_scalar dt_max;          ///< Largest accepted dt, > 0 [s].
+    uint32_t internal_cookie;   ///< Set by cpg_controller_default_def(); do not touch.
 } cpg_controller_def;
 
 /// The part of the def the controller keeps after init (the gait, lwr and pd
@@ -122,6 +135,8 @@ typedef struct cpg_controller_kept
     cpg_scalar startup_knee_lift;    ///< [rad]
     cpg_scalar startup_timeout;      ///< [s]
     int startup_leg;                 ///< cpg_leg.
+    cpg_scalar phase_coupling;       ///< [1/s]
+    cpg_scalar phase_error_max;      ///< [rad]
     cpg_scalar q_limit;              ///< [rad]
     cpg_scalar dt_max;               ///< [s]
     bool learn;                      ///< On-line learning.
