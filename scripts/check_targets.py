@@ -81,6 +81,9 @@ def main() -> int:
     ap.add_argument("--ym-hip", help="hip offset [rad] or 'sym' (default: the sim's)")
     ap.add_argument("--ym-knee", type=float, help="knee offset [rad] (default: the sim's)")
     ap.add_argument("--kd", type=float, help="PD damping [N m s/rad] (default: the sim's)")
+    ap.add_argument("--kp-knee", type=float, help="knee PD gain [N m/rad] (default: the sim's)")
+    ap.add_argument("--phase-coupling", type=float,
+                    help="controller phase coupling k_c [1/s], 0 = off (default: the sim's)")
     ap.add_argument("--contact", choices=("rigid", "penalty"),
                     help="foot-ground contact (default: the sim's, rigid; sim_box2d/README.md)")
     ap.add_argument("--substeps", type=int, help="Box2D steps per 1 ms tick (default: the sim's)")
@@ -96,7 +99,8 @@ def main() -> int:
     # the preset and explicit parameter values apply to every walk below (targets, benchmark, map, seeds)
     if a.paper:
         SOURCE["paper"] = True
-    for key, v in (("r0", a.r0), ("y_m_knee", a.ym_knee), ("kd", a.kd)):
+    for key, v in (("r0", a.r0), ("y_m_knee", a.ym_knee), ("kd", a.kd), ("kp_knee", a.kp_knee),
+                   ("phase_coupling", a.phase_coupling)):
         if v is not None:
             SOURCE[key] = v
     if a.contact is not None:

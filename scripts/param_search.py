@@ -32,8 +32,12 @@ It also measures the slope g' of the step-time map of every walking grid pattern
 fixed-omega walks at omega* +- 1 rad/s) against its kinematic touchdown phase
 (restoring_vs_touchdown.png): 1 - g' is the adaptation's restoring rate per unit K.
 
+--coupling (stage 4) adds libcpg's continuous phase coupling k_c (cpg_controller_def.
+phase_coupling) and the knee gain on the stage-1 set; see coupling() for the rule. Stages 1-3
+are the paper's reset-only network (k_c 0, knee gain 6 x kp_scale).
+
 Writes figures/sim/param_search.csv (and param_search_wide.csv, param_search_principled.csv,
-principled_sets.json) and prints tables.
+param_search_coupling.csv, principled_sets.json) and prints tables.
 Needs the cpg package with cpg.sim (pip install ./python).
 """
 from __future__ import annotations
@@ -93,7 +97,11 @@ def pattern_knee_min(s: "sim.Sim") -> float:
 
 
 def sim_options(params: dict) -> dict:
-    return dict(kd=params["kd"], kp_hip=8.0 * params["kp_scale"], kp_knee=6.0 * params["kp_scale"],
+    """Sim options of a candidate; stages 1-3 are the paper's reset-only network
+    (phase_coupling 0), stage 4 (--coupling) sets kp_knee and phase_coupling."""
+    return dict(kd=params["kd"], kp_hip=8.0 * params["kp_scale"],
+                kp_knee=params.get("kp_knee", 6.0 * params["kp_scale"]),
+                phase_coupling=params.get("phase_coupling", 0.0),
                 y_m_hip=params["y_m_hip"], r0=params["r0"], y_m_knee=params["y_m_knee"])
 
 
@@ -124,7 +132,7 @@ def evaluate(params: dict, duration: float) -> dict:
     """Walk from standing for the 9 target combinations (omega0 4.19 / 4.78 / 10 x
     K 0.2 / 0.5 / 0.8); return the walking measures."""
     out = dict(params)
-    finals, falls, spreads, slips, cots = [], 0, [], [], []
+    finals, falls, spreads, slips, cots, to5 = [], 0, [], [], [], []
     for w0 in (4.19, 4.78, 10.0):
         for K in (0.2, 0.5, 0.8):
             s = sim.Sim(**SOURCE, log=False, omega0=w0, K=K, **sim_options(params))
@@ -139,6 +147,9 @@ def evaluate(params: dict, duration: float) -> dict:
             slips.append(max(m["slip_per_step_m"][-10:]) if m["slip_per_step_m"] else float("inf"))
             if not m["fell"] and len(om):
                 finals.append(float(om.mean()))
+            if K == 0.5:
+                to5.append(m["steps_to_5pct"] if m["steps_to_5pct"] is not None and not m["fell"]
+                           else float("inf"))
             if not m["fell"] and m["cost_of_transport"] is not None:
                 cots.append(m["cost_of_transport"])
             if w0 == 4.78 and K == 0.5:
@@ -155,6 +166,7 @@ def evaluate(params: dict, duration: float) -> dict:
     out["omega_min"] = round(min(finals), 3) if finals else ""
     out["omega_max"] = round(max(finals), 3) if finals else ""
     out["cot_mean"] = round(float(np.mean(cots)), 4) if len(cots) == 9 else ""
+    out["steps_to_5pct_K05_max"] = max(to5)
     out["changed"] = sum(1 for k in ("kd", "kp_scale", "y_m_hip") if params[k] != TABLE2[k])
     # progress on stderr (the tables on stdout are the result): the search takes minutes
     verdict = ("walks" if out["walks"] else "%d of 9 fell" % falls if falls
@@ -322,6 +334,37 @@ def principled(chosen: dict, duration: float, out: Path, cols: list) -> None:
                                                           p["r0"], p["y_m_knee"], p["y_m_hip"], p["kd"]))
 
 
+def coupling(chosen: dict, duration: float, out: Path) -> None:
+    """Stage 4: the controller's continuous phase coupling (cpg_controller_def.phase_coupling,
+    PAPER.md 4.5) on the stage-1 set, with the knee gain (the stance knee carries the robot).
+    A candidate qualifies if it walks and its adaptation does what the issue asks of it
+    whatever the value it lands on: the 9 final omegas within 1 % (one fixed point for every
+    K and omega0) and 5 % of the final value in <= 15 steps at K 0.5 (the sim summary's
+    steps_to_5pct). Among those, the one closest to Table II: knee gain nearest 6, then the
+    weakest coupling. The pendulum estimate is not looked at."""
+    rows = []
+    base = {k: chosen[k] for k in TABLE2}  # the stage-1 parameters, not its measures
+    for kc, kpk in itertools.product((0.0, 4.0, 8.0, 12.0, 16.0, 20.0), (6.0, 8.0, 10.0, 12.0)):
+        rows.append(evaluate(dict(base, phase_coupling=kc, kp_knee=kpk), duration))
+    cols = list(rows[0].keys())
+    with open(out / "param_search_coupling.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols)
+        w.writeheader()
+        w.writerows(rows)
+    print("\nStage 4: phase coupling k_c [1/s] x knee gain [N m/rad] on the stage-1 set")
+    table(rows, ["phase_coupling", "kp_knee", "walks", "falls_of_9", "omega_star", "omega_range_pct",
+                 "steps_to_5pct_K05_max", "slip_max_mm", "speed_mps", "cot_mean"])
+    ok = [r for r in rows if r["walks"] and r["omega_range_pct"] != "" and r["omega_range_pct"] < 1.0
+          and r["steps_to_5pct_K05_max"] <= 15]
+    if not ok:
+        print("no coupled candidate qualifies")
+        return
+    best = min(ok, key=lambda r: (abs(r["kp_knee"] - 6.0), r["phase_coupling"]))
+    print("chosen (closest to Table II with one fixed point reached in <= 15 steps at K 0.5): "
+          "k_c %g 1/s, kp_knee %g -> omega* %s rad/s" % (best["phase_coupling"], best["kp_knee"],
+                                                       best["omega_star"]))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--model", type=Path, default=None,
@@ -330,6 +373,8 @@ def main() -> None:
     ap.add_argument("--wide", action="store_true", help="also vary r0 and y_m_knee")
     ap.add_argument("--principled", action="store_true",
                     help="also choose the pattern by kinematic consistency and by energy")
+    ap.add_argument("--coupling", action="store_true",
+                    help="also choose the controller's phase coupling k_c and the knee gain")
     ap.add_argument("--out", type=Path, default=ROOT / "figures" / "sim")
     a = ap.parse_args()
     if a.model is not None and not a.model.is_file():
@@ -382,6 +427,8 @@ def main() -> None:
               "the fixed point needs pi = 3.142, so a pattern that lands early needs lag, i.e. a high omega")
     if a.principled:
         principled(best, a.duration, a.out, cols)
+    if a.coupling:
+        coupling(best, a.duration, a.out)
 
 
 if __name__ == "__main__":

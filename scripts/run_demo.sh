@@ -50,12 +50,17 @@ echo "== targets (9 walks of 60 s)"
 $PY scripts/check_targets.py --model "$MODEL"
 
 echo "== parameter search (figures/sim/param_search*.*, fixed_point_vs_touchdown.png, restoring_vs_touchdown.png)"
-$PY scripts/param_search.py --wide --principled --model "$MODEL" | tee figures/sim/param_search.txt | tail -28
+$PY scripts/param_search.py --wide --principled --coupling --model "$MODEL" | tee figures/sim/param_search.txt | tail -28
+
+echo "== targets of the reset-only network (the paper's eqs 18-20 without the phase coupling; figures/sim/targets_reset_only.json)"
+$PY scripts/check_targets.py --model "$MODEL" --phase-coupling 0 --kp-knee 6 \
+  --out figures/sim/targets_reset_only.json | tail -13
 
 echo "== targets of the principled sets (figures/sim/targets_<set>.json)"
 for SET in kinematic energy energy_unique energy_free_amplitude; do
   ARGS=$($PY -c 'import json, sys; p = json.load(open("figures/sim/principled_sets.json"))[sys.argv[1]]
-print("--r0 %s --ym-knee %s --ym-hip %s --kd %s" % (p["r0"], p["y_m_knee"], p["y_m_hip"], p["kd"]))' $SET)
+print("--r0 %s --ym-knee %s --ym-hip %s --kd %s --phase-coupling 0 --kp-knee 6"
+      % (p["r0"], p["y_m_knee"], p["y_m_hip"], p["kd"]))' $SET)
   echo "$SET set: $ARGS"
   $PY scripts/check_targets.py --model "$MODEL" $ARGS --out figures/sim/targets_$SET.json | tail -13
 done

@@ -48,9 +48,9 @@ extern "C"
         c.y_m_hip_symmetric = 1; // Table II: y_m_hip 0
         c.y_m_knee = 0.35;
         c.kp_hip = 8.0;
-        c.kp_knee = 6.0;
-        c.kd = 0.2; // Table II: 0.05 (see cpg_sim_paper_config)
-        c.phase_coupling = 0.0;
+        c.kp_knee = 8.0; // Table II: 6 (scripts/param_search.py --coupling chose 8 with k_c 8)
+        c.kd = 0.2;      // Table II: 0.05 (see cpg_sim_paper_config)
+        c.phase_coupling = 8.0; // the paper: 0 (reset only); sim_box2d/README.md has the evidence
         c.tau_max = 3.0;
         c.torso_locked = 1;
         c.actuation = CPG_SIM_ACT_MOTOR;
@@ -90,6 +90,8 @@ extern "C"
     {
         cpg_sim_config c = cpg_sim_default_config();
         c.kd = 0.05;
+        c.kp_knee = 6.0;
+        c.phase_coupling = 0.0;
         c.y_m_hip = 0.0;
         c.y_m_hip_symmetric = 0;
         return c;

@@ -408,6 +408,7 @@ std::vector<double> Walker::pattern(size_t n) const
     d.gait.adapt = false;
     d.gait.omega0 = S(1.0);
     d.dt_max = S(7.0);
+    d.phase_coupling = S(0.0); // the pattern itself (feet never touch: no stance leg anyway)
     std::vector<cpg_scalar> st(storage_.size());
     cpg_controller c;
     if (cpg_controller_init(&c, &d, st.data(), st.size()) != CPG_OK)

@@ -65,6 +65,25 @@ def test_fixed_point_does_not_depend_on_K():
     assert finals[0] == pytest.approx(finals[1], rel=0.03)
 
 
+def test_phase_coupling_moves_the_fixed_point_to_the_pendulum_estimate():
+    # the paper's number (eq 21, 7.87 rad/s) against the two networks from omega0 4.78, K 0.5:
+    # with the defaults' phase coupling within the issue's 15 %, reset-only far above it
+    # (sim_box2d/README.md: the stance hip servoes the body)
+    finals = {}
+    for kc, kpk in ((8.0, 8.0), (0.0, 6.0)):
+        s = _walk(30.0, phase_coupling=kc, kp_knee=kpk, log=False).summary
+        assert not s["fell"]
+        finals[kc] = np.mean(s["omega_per_step"][-10:])
+    assert finals[8.0] == pytest.approx(sim.PENDULUM_OMEGA, rel=0.15)
+    assert finals[0.0] > 1.3 * sim.PENDULUM_OMEGA
+
+
+def test_phase_coupling_out_of_range_is_refused():
+    for bad in (-1.0, 51.0):
+        with pytest.raises(ValueError):
+            sim.Sim(demo=DEMO, log=False, phase_coupling=bad)
+
+
 def test_fixed_omega_stays_fixed():
     s = _walk(5.0, adapt=False, omega0=9.0, log=False).summary
     assert all(w == pytest.approx(9.0, rel=1e-6) for w in s["omega_per_step"])
@@ -167,7 +186,8 @@ def test_pendulum_estimate_is_eq21_with_the_corrected_ratio():
     assert sim.Sim(demo=DEMO, log=False).summary()["omega_pendulum"] == sim.PENDULUM_OMEGA
 
 
-_FLOAT_OPTIONS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "tau_max",
+_FLOAT_OPTIONS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "phase_coupling",
+                  "tau_max",
                   "refractory_s", "startup_duration", "startup_knee_lift", "startup_timeout",
                   "init_hip", "init_knee", "init_noise", "torso_mass", "thigh_com", "foot_radius",
                   "friction", "scale", "dt", "fall_hip_height")
