@@ -25,6 +25,8 @@ mkdir -p $B
 # CPG_FW_SOURCE_OPT=default (firmware_stub/CMakeLists.txt); m4-O3 and m4-Os are
 # the references
 cfg $B/m4 MinSizeRel -DCPG_FW_SOURCE_OPT=default
+# the runtime product build: on-line learning compiled out (the 8 KB flash target)
+cfg $B/m4-runtime MinSizeRel -DCPG_FW_SOURCE_OPT=default -DCPG_ONLINE_LEARNING=OFF
 cfg $B/m4-O3 Release -DCPG_FW_SOURCE_OPT=
 cfg $B/m4-Os MinSizeRel -DCPG_FW_SOURCE_OPT=
 cfg $B/m0 Release -DCPG_FIXED_POINT=ON "-DCPG_ARM_CPU_FLAGS=$M0_FLAGS"
@@ -68,14 +70,14 @@ echo "  M4F N=25 runtime, other optimisation levels (flash below): -O3 $(run mps
   "-Os $(run mps2-an386 $B/m4-Os cpg_fw | awk '{print $1, "mean", $2, "max"}')"
 echo
 echo "memory (bytes)"
-for t in m4 m4-O3 m4-Os m0; do
+for t in m4-runtime m4 m4-O3 m4-Os m0; do
   lib=$(python3 firmware_stub/tools/mapsize.py $B/$t/firmware_stub/cpg_fw.map)
   libfl=$(echo "$lib" | awk '{print $12}')
   libram=$(echo "$lib" | awk '{print $14}')
   read -r text data bss <<<"$(arm-none-eabi-size $B/$t/firmware_stub/cpg_fw.elf | tail -1 | awk '{print $1, $2, $3}')"
   replay=$(arm-none-eabi-nm -S $B/$t/firmware_stub/cpg_fw.elf \
     | python3 -c 'import sys; print(sum(int(l.split()[1], 16) for l in sys.stdin if "fw_replay_" in l))')
-  v=""; [ $t != m0 ] && v="target 8192: $(verdict "$libfl" 8192)"
+  v="learning compiled in"; [ $t = m4-runtime ] && v="learning compiled out, target 8192: $(verdict "$libfl" 8192)"
   echo "  $t: libcpg in the image: flash $libfl, static RAM $libram ($v)"
   echo "  $t: whole replay image: flash (text+data) $((text + data)) of which replay data $replay, static RAM (data+bss) $((data + bss))"
 done

@@ -41,8 +41,20 @@ def test_walks_without_falling_or_slipping():
     assert rises >= len(w.events)
 
 
-def test_frequency_converges_and_strikes_land_half_a_cycle_after_reset():
+def test_coupled_fixed_point_is_omega_hat_times_step_time_pi():
+    # eq (19)'s fixed point with the defaults' phase coupling: omega_hat T_step = pi. The
+    # phase itself no longer advances by exactly pi per step (the coupling moves it), so
+    # the strike need not land at phase pi (sim_box2d/README.md)
     w = _walk(20.0, omega0=4.78, K=0.5)
+    om = np.array(w.summary["omega_per_step"][-10:])
+    assert np.ptp(om) / om.mean() < 0.05
+    ev = w.events[-6:]
+    assert np.mean(ev[:-1, 3] * ev[1:, 2]) == pytest.approx(math.pi, rel=0.05)
+
+
+def test_frequency_converges_and_strikes_land_half_a_cycle_after_reset():
+    # the paper's reset-only network (no phase coupling, Table II knee gain)
+    w = _walk(20.0, omega0=4.78, K=0.5, phase_coupling=0.0, kp_knee=6.0)
     om = np.array(w.summary["omega_per_step"][-10:])
     assert np.ptp(om) / om.mean() < 0.05
     # at the fixed point omega_hat * T_step = pi: the striking leg, reset to pi at
