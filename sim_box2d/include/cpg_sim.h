@@ -62,6 +62,7 @@ extern "C"
         double kp_knee;         ///< [N m/rad]
         double kd;              ///< Both joint types [N m s/rad].
         double phase_coupling;  ///< k_c of the controller's phase coupling, 0 = off [1/s].
+        double phase_error_max; ///< Clamp of the coupling's robot-phase error, (0, pi] [rad].
         double tau_max;         ///< Torque limit per joint [N m].
         int torso_locked;       ///< 1: boom holds torso pitch; 0: free pitch.
         int actuation;          ///< cpg_sim_actuation.

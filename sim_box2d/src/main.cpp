@@ -43,6 +43,7 @@ void usage(FILE *f)
         "  --phase-coupling K_C  pull the CPG phase toward the robot's (stance hip) between\n"
         "                      heel strikes, k_c [1/s] (default 8; 0 = off, the paper's reset "
         "only)\n"
+        "  --phase-error-max RAD clamp of the coupling's phase error (default 0.5)\n"
         "  --startup S --knee-lift RAD --startup-timeout S   start-up move (0.5, 0.4, 0.5)\n"
         "  --refractory S      ignore heel strikes closer than S to the previous (0.1)\n"
         "  --init-hip RAD --init-knee RAD   standing posture, robot convention (0, 0)\n"
@@ -184,6 +185,8 @@ int main(int argc, char **argv)
             c.kd = dval();
         else if (a == "--phase-coupling")
             c.phase_coupling = dval();
+        else if (a == "--phase-error-max")
+            c.phase_error_max = dval();
         else if (a == "--startup")
             c.startup_duration = dval();
         else if (a == "--refractory")

@@ -108,6 +108,8 @@ void check_config(const cpg_sim_config &c)
     // the controller's bound k_c dt_max <= 1 (dt_max 0.02 s)
     require(c.phase_coupling >= 0.0 && c.phase_coupling <= 50.0, "phase_coupling", c.phase_coupling,
             "in [0, 50] 1/s");
+    require(c.phase_error_max > 0.0 && c.phase_error_max <= 3.14159, "phase_error_max",
+            c.phase_error_max, "in (0, 3.14159] rad");
     require(c.actuation == CPG_SIM_ACT_MOTOR || c.actuation == CPG_SIM_ACT_TORQUE, "actuation",
             c.actuation, "CPG_SIM_ACT_MOTOR or CPG_SIM_ACT_TORQUE");
     require(c.init_noise >= 0.0 && std::isfinite(c.init_noise), "init_noise", c.init_noise,
@@ -213,6 +215,7 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
         def.pd[t].tau_max = S(cfg.tau_max);
     }
     def.phase_coupling = S(cfg.phase_coupling);
+    def.phase_error_max = S(cfg.phase_error_max);
     def.startup_duration = S(cfg.startup_duration);
     def.startup_knee_lift = S(cfg.startup_knee_lift);
     def.startup_timeout = S(cfg.startup_timeout);
@@ -572,6 +575,7 @@ std::string Walker::summary_json() const
       << ", \"y_m_knee\": " << jnum(cfg_.y_m_knee) << ", \"kp_hip\": " << jnum(cfg_.kp_hip)
       << ", \"kp_knee\": " << jnum(cfg_.kp_knee) << ", \"kd\": " << jnum(cfg_.kd)
       << ", \"phase_coupling_per_s\": " << jnum(cfg_.phase_coupling)
+      << ", \"phase_error_max_rad\": " << jnum(cfg_.phase_error_max)
       << ", \"tau_max_Nm\": " << jnum(cfg_.tau_max)
       << ", \"torso\": " << (cfg_.torso_locked ? "\"locked\"" : "\"free\"")
       << ", \"actuation\": " << (cfg_.actuation == CPG_SIM_ACT_MOTOR ? "\"motor\"" : "\"torque\"")
