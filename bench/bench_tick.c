@@ -120,7 +120,7 @@ typedef struct result
     double median_ns, min_ns, target_ns; /* target 0: none */
 } result;
 
-static result results[16];
+static result results[24];
 static int n_results;
 static int runs = 21;
 static long iters = 20000;
@@ -136,11 +136,13 @@ static void record(const char *name, int n_basis, double *per_call, double targe
     r->target_ns = target;
 }
 
-static void bench_tick(int n_basis, bool learn, double target)
+/* coupling: the phase coupling's k_c (0 = off) [1/s] */
+static void bench_tick(int n_basis, bool learn, float coupling, double target)
 {
     static cpg_controller ctl;
     double t[MAX_RUNS];
     cpg_controller_def d = controller_def(n_basis, learn);
+    d.phase_coupling = cpg_from_float(coupling);
     const cpg_scalar dt = cpg_from_float((float)DT);
     for (int r = 0; r < runs; ++r)
     {
@@ -156,8 +158,9 @@ static void bench_tick(int n_basis, bool learn, double target)
             die("tick", s);
         sink = cpg_to_float(out.torque[0]);
     }
-    record(learn ? "controller tick, 4 joints, learning on"
-                 : "controller tick, 4 joints, learning off",
+    record(learn             ? "controller tick, 4 joints, learning on"
+           : coupling > 0.0f ? "controller tick, 4 joints, learning off, phase coupling on"
+                             : "controller tick, 4 joints, learning off",
            n_basis, t, target);
 }
 
@@ -268,8 +271,9 @@ int main(int argc, char **argv)
     {
         fit(ns[k]);
         make_sensors(ns[k], iters);
-        bench_tick(ns[k], false, 600.0);
-        bench_tick(ns[k], true, 0.0);
+        bench_tick(ns[k], false, 0.0f, 600.0);
+        bench_tick(ns[k], false, 8.0f, 0.0);
+        bench_tick(ns[k], true, 0.0f, 0.0);
         bench_dmp(ns[k], ns[k] == 25 ? 150.0 : 0.0);
         bench_lwr(ns[k]);
     }
