@@ -101,6 +101,12 @@ def test_controller_errors():
         cpg.Controller(np.zeros(10))
     with pytest.raises(cpg.CpgError, match="cpg_controller_init: CPG_ERR_ARG"):
         cpg.Controller(params={"sign.0": 0.5})
+    # phase coupling: k_c >= 0 with k_c dt_max <= 1 (dt_max 0.02 s), phase_error_max in (0, pi]
+    for bad in ({"phase_coupling": -1.0}, {"phase_coupling": 51.0}, {"phase_error_max": 0.0},
+                {"phase_error_max": 3.2}):
+        with pytest.raises(cpg.CpgError, match="cpg_controller_init: CPG_ERR_ARG"):
+            cpg.Controller(params=bad)
+    cpg.Controller(params={"phase_coupling": 49.0, "phase_error_max": math.pi - 1e-3})
     c = cpg.Controller(params={"startup_duration": 0.0})
     with pytest.raises(cpg.CpgError, match="cpg_controller_run: CPG_ERR_ARG"):
         c.tick([0.0] * 4, [0.0] * 4, [False, False], 0.5)  # dt > dt_max
