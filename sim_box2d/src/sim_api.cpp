@@ -50,9 +50,8 @@ extern "C"
         c.kp_hip = 8.0;
         c.kp_knee = 8.0; // Table II: 6 (scripts/param_search.py --coupling chose 8 with k_c 8)
         c.kd = 0.2;      // Table II: 0.05 (see cpg_sim_paper_config)
-        c.phase_coupling = 8.0;
-        c.phase_error_max = 0.5; // libcpg's default // the paper: 0 (reset only);
-                                 // sim_box2d/README.md has the evidence
+        c.phase_coupling = 8.0;  // the paper: 0 (reset only); sim_box2d/README.md has the evidence
+        c.phase_error_max = 0.5; // libcpg's default
         c.tau_max = 3.0;
         c.torso_locked = 1;
         c.actuation = CPG_SIM_ACT_MOTOR;
