@@ -56,6 +56,7 @@ foreach(_e IN LISTS _fw_source_opt)
     PROPERTIES COMPILE_OPTIONS "${_opt}")
 endforeach()
 
+# extra arguments: more compile definitions of the image (e.g. FW_PHASE_COUPLING=8.0)
 function(cpg_fw_image name n_basis learn)
   add_executable(${name} main.c hal_replay.c mps2/startup.c)
   set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
@@ -63,7 +64,7 @@ function(cpg_fw_image name n_basis learn)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/data)
   target_compile_definitions(${name} PRIVATE FW_N_BASIS=${n_basis} FW_LEARN=${learn}
-    FW_SYSCLK_HZ=${_fw_sysclk})
+    FW_SYSCLK_HZ=${_fw_sysclk} ${ARGN})
   target_compile_options(${name} PRIVATE ${CPG_WARNING_FLAGS} -ffp-contract=off -fstack-usage)
   target_link_options(${name} PRIVATE -T${_fw_ld} -nostartfiles
     -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
@@ -80,6 +81,8 @@ endfunction()
 
 cpg_fw_image(cpg_fw 25 0)
 cpg_fw_image(cpg_fw_n50 50 0)
+# the sim's defaults: phase coupling on (bench_firmware.sh; its output is not compared)
+cpg_fw_image(cpg_fw_coupled 25 0 FW_PHASE_COUPLING=8.0)
 if(CPG_ONLINE_LEARNING)
   cpg_fw_image(cpg_fw_n25_learn 25 1)
   cpg_fw_image(cpg_fw_n50_learn 50 1)

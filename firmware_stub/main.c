@@ -13,7 +13,9 @@
  * instructions, not cycles (QEMU does not model pipeline timing or wait states).
  *
  * Build options (CMake sets them): FW_N_BASIS (25), FW_LEARN (0: runtime only,
- * 1: on-line RLS learning every tick), FW_SYSCLK_HZ (SysTick clock of the board).
+ * 1: on-line RLS learning every tick), FW_PHASE_COUPLING (k_c of the phase coupling
+ * [1/s], 0: off, the paper's reset-only network; the sim's defaults use 8),
+ * FW_SYSCLK_HZ (SysTick clock of the board).
  * With FW_HOST the same loop runs on the host without SysTick, for comparisons. */
 #include "hal.h"
 
@@ -33,6 +35,9 @@
 #endif
 #ifndef FW_LEARN
 #define FW_LEARN 0
+#endif
+#ifndef FW_PHASE_COUPLING
+#define FW_PHASE_COUPLING 0.0
 #endif
 #ifndef FW_SYSCLK_HZ
 #define FW_SYSCLK_HZ 25000000u
@@ -87,6 +92,7 @@ static int fw_init(void)
     cpg_controller_def def = cpg_controller_default_def();
     fw_model_apply(&def); /* kernels, DMP gains and weights as learned (copied by init) */
     def.lwr.learn = FW_LEARN != 0;
+    def.phase_coupling = CPG_S(FW_PHASE_COUPLING);
     return (int)cpg_controller_init(&fw_ctl, &def, fw_storage,
                                     sizeof fw_storage / sizeof fw_storage[0]);
 }

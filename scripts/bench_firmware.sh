@@ -66,6 +66,8 @@ for core in M4F M0; do
     done
   done
 done
+printf "%-34s %10s %10s\n" "M4F N=25 runtime, coupling k_c 8" $(run mps2-an386 $B/m4 cpg_fw_coupled | awk '{print $1, $2}')
+printf "%-34s %10s %10s\n" "M0 N=25 runtime, coupling k_c 8" $(run microbit $B/m0 cpg_fw_coupled | awk '{print $1, $2}')
 echo "  M4F N=25 runtime, other optimisation levels (flash below): -O3 $(run mps2-an386 $B/m4-O3 cpg_fw | awk '{print $1, "mean", $2, "max"}')," \
   "-Os $(run mps2-an386 $B/m4-Os cpg_fw | awk '{print $1, "mean", $2, "max"}')"
 echo
