@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Penalty-ground experiment (sim_box2d/README.md): the 9 target walks (omega0 4.19 / 4.78 / 10
-x K 0.2 / 0.5 / 0.8, 60 s, walking set) for rigid contact, the penalty defaults and one-at-a-time
+x K 0.2 / 0.5 / 0.8, 60 s, walking set of the reset-only network: phase coupling 0, Kp knee 6) for rigid contact, the penalty defaults and one-at-a-time
 variants of k, c, ct and substeps; one line per variant. Needs build/demo/model.cpgmodel
 (python3 -m cpg fit data/gait/opensim_subject01_walk_right_cycle.csv --out build/demo/model.cpgmodel).
 Usage: python3 sim_box2d/experiments/penalty_variants.py [name filter ...]  (~3 min)"""
@@ -29,7 +29,8 @@ for name, kw in sel:
     rows = []
     for w0 in (4.19, 4.78, 10.0):
         for K in (0.2, 0.5, 0.8):
-            w = sim.walk(duration=60.0, model=MODEL, omega0=w0, K=K, **kw)
+            w = sim.walk(duration=60.0, model=MODEL, omega0=w0, K=K, phase_coupling=0.0,
+                         kp_knee=6.0, **kw)
             s = w.summary; om = s["omega_per_step"]; fin = float(np.mean(om[-100:]))
             L = w.log; m = L["t"] > 50.0
             air = float(np.mean((L["contact_l"][m] < .5) & (L["contact_r"][m] < .5)))
