@@ -108,7 +108,14 @@ def main() -> int:
     if a.substeps is not None:
         SOURCE["substeps"] = a.substeps
     if a.ym_hip is not None:
-        SOURCE["y_m_hip"] = a.ym_hip if a.ym_hip == "sym" else float(a.ym_hip)
+        try:
+            SOURCE["y_m_hip"] = a.ym_hip if a.ym_hip == "sym" else float(a.ym_hip)
+        except ValueError:
+            ap.error("--ym-hip must be a number [rad] or 'sym', got %r" % a.ym_hip)
+    try:  # one sim with the chosen values: a bad value is a usage error, not a traceback
+        sim.Sim(**SOURCE, log=False)
+    except (ValueError, sim.SimError) as e:
+        ap.error(str(e))
 
     rows = []
     print("omega* = mean omega-hat over the last %d steps; jitter = its std; to5%% = last step outside "
