@@ -57,6 +57,9 @@ cpg_controller_def cpg_controller_default_def(void)
     d.startup_leg = CPG_LEG_LEFT;
     d.phase_coupling = CPG_S(0.0); /* the paper's reset-only network */
     d.phase_error_max = CPG_S(0.5);
+    d.level_gain = CPG_S(0.0); /* the paper: no calibration */
+    d.level_shank_ratio = CPG_S(1.0);
+    d.level_offset_max = CPG_S(0.02);
     d.q_limit = CPG_S(6.28318530717959);
     d.dt_max = CPG_S(0.02);
     d.internal_cookie = CPG_COOKIE;
@@ -169,6 +172,10 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
                          cpg_check_range(d->startup_timeout, CPG_S(0.0), CPG_CONTROLLER_TIME_MAX));
     s = cpg_status_worst(s, cpg_check_range(d->phase_coupling, CPG_S(0.0), CPG_S(1000.0)));
     s = cpg_status_worst(s, cpg_check_range(d->phase_error_max, CPG_S(1e-3), CPG_PI));
+    s = cpg_status_worst(s, cpg_check_range(d->level_gain, CPG_S(0.0), CPG_S(1.0)));
+    s = cpg_status_worst(
+        s, cpg_check_range(d->level_shank_ratio, CPG_S(1e-3), CPG_GAIT_SHANK_RATIO_MAX));
+    s = cpg_status_worst(s, cpg_check_range(d->level_offset_max, CPG_S(0.0), CPG_S(0.5)));
     s = cpg_status_worst(s, cpg_check_range(d->q_limit, CPG_S(1e-3), CPG_S(1000.0)));
     s = cpg_status_worst(s, cpg_check_range(d->dt_max, CPG_DT_MIN, CPG_DT_MAX));
     if (s != CPG_OK)
@@ -248,6 +255,9 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     c.def.startup_leg = def->startup_leg;
     c.def.phase_coupling = def->phase_coupling;
     c.def.phase_error_max = def->phase_error_max;
+    c.def.level_gain = def->level_gain;
+    c.def.level_shank_ratio = def->level_shank_ratio;
+    c.def.level_offset_max = def->level_offset_max;
     c.def.q_limit = def->q_limit;
     c.def.dt_max = def->dt_max;
     c.def.learn = def->lwr.learn;
@@ -297,6 +307,7 @@ void cpg_controller_reset(cpg_controller *ctl)
         ctl->q_start[j] = CPG_S(0.0);
     }
     ctl->time = CPG_S(0.0);
+    ctl->hip_offset = CPG_S(0.0);
 #if defined(CPG_FIXED_POINT)
     ctl->time_sub = 0x800u;
 #endif
@@ -359,6 +370,19 @@ static cpg_status controller_phase_couple(cpg_controller *ctl, const cpg_sensors
     const cpg_scalar dphi_r = cpg_clamp(cpg_div(cpg_mul(err, ctl->gait.omega_hat), slope_w),
                                         cpg_neg(d->phase_error_max), d->phase_error_max);
     return cpg_gait_shift_phase(&ctl->gait, cpg_tstep_mul(cpg_mul(d->phase_coupling, dphi_r), ts));
+}
+
+/* Hip level calibration at a heel strike (controller.h): in is already corrected by
+ * the current estimate. No slope (feet above each other) leaves it as it is. */
+static void controller_level(cpg_controller *ctl, const cpg_sensors *in)
+{
+    const cpg_controller_kept *d = &ctl->def;
+    cpg_scalar slope = CPG_S(0.0);
+    if (d->level_gain <= CPG_S(0.0) ||
+        cpg_gait_foot_slope(in->q, d->level_shank_ratio, &slope) != CPG_OK)
+        return;
+    ctl->hip_offset = cpg_clamp(cpg_sub(ctl->hip_offset, cpg_mul(d->level_gain, slope)),
+                                cpg_neg(d->level_offset_max), d->level_offset_max);
 }
 
 /* Start-up: true when the CPG should take over (touchdown of the lifted leading
@@ -451,6 +475,7 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
         s = controller_phase_couple(ctl, in, ts);
     if (s == CPG_OK && ev.heel_strike != CPG_LEG_NONE)
     {
+        controller_level(ctl, in);
         out->heel_strike = ev.heel_strike;
         out->t_step = ev.t_step;
         out->phi_before = ev.phi_before;
@@ -503,14 +528,19 @@ static cpg_status controller_fail(const cpg_controller *ctl, cpg_output *out, cp
     return s;
 }
 
-static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *in, cpg_tstep ts,
+static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *raw, cpg_tstep ts,
                                   cpg_output *out)
 {
-    CPG_CHECK(ctl != NULL && in != NULL && out != NULL, CPG_ERR_ARG);
+    CPG_CHECK(ctl != NULL && raw != NULL && out != NULL, CPG_ERR_ARG);
     cpg_status s =
-        ctl->mode == CPG_MODE_FAULT ? CPG_ERR_STATE : controller_check_sensors(ctl, in, ts);
+        ctl->mode == CPG_MODE_FAULT ? CPG_ERR_STATE : controller_check_sensors(ctl, raw, ts);
     if (s != CPG_OK)
         return controller_fail(ctl, out, s); /* the state is unchanged */
+    /* the hip readings less the level calibration's estimate (0 when it is off) */
+    cpg_sensors corrected = *raw;
+    corrected.q[CPG_JOINT_L_HIP] = cpg_sub(raw->q[CPG_JOINT_L_HIP], ctl->hip_offset);
+    corrected.q[CPG_JOINT_R_HIP] = cpg_sub(raw->q[CPG_JOINT_R_HIP], ctl->hip_offset);
+    const cpg_sensors *in = &corrected;
     out->heel_strike = CPG_LEG_NONE;
     out->t_step = CPG_S(0.0);
     out->phi_before = CPG_S(0.0);

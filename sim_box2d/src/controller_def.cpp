@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "controller_def.hpp"
 
+#include "biped.hpp"
 #include "config_table.hpp"
 #include "json.hpp"
 
@@ -97,6 +98,15 @@ cpg_controller_def controller_def(const cpg_sim_config &cfg, const Model &m,
     }
     def.phase_coupling = S(cfg.phase_coupling);
     def.phase_error_max = S(cfg.phase_error_max);
+    def.level_gain = S(cfg.level_gain);
+    {
+        // the robot's leg: knee to foot centre over hip to knee (both scale with the legs)
+        const BipedParams b;
+        const double r =
+            (b.l_shank * cfg.leg_scale - cfg.foot_radius) / (b.l_thigh * cfg.leg_scale);
+        if (std::isfinite(r) && r > 0.0) // else the sim refuses leg_scale or foot_radius itself
+            def.level_shank_ratio = S(r);
+    }
     def.startup_duration = S(cfg.startup_duration);
     def.startup_knee_lift = S(cfg.startup_knee_lift);
     def.startup_timeout = S(cfg.startup_timeout);

@@ -67,6 +67,7 @@ extern "C"
         c.kd = D(d.pd[CPG_TYPE_HIP].kd);
         c.phase_coupling = D(d.phase_coupling);
         c.phase_error_max = D(d.phase_error_max);
+        c.level_gain = D(d.level_gain);
         c.tau_max = D(d.pd[CPG_TYPE_HIP].tau_max);
         c.refractory_s = D(d.gait.refractory_s);
         c.startup_duration = D(d.startup_duration);
@@ -117,6 +118,7 @@ extern "C"
         c.kp_knee = 8.0;         // Table II: 6
         c.kd = 0.2;              // Table II: 0.05
         c.phase_coupling = 8.0;  // the paper: 0 (reset only)
+        c.level_gain = 0.3;      // the paper: no calibration (issue 12, sim_box2d/README.md)
         return c;
     }
 

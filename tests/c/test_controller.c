@@ -361,11 +361,23 @@ static int test_controller_bad_defs(void)
     bad.internal_cookie = 7;
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_ARG);
     CPG_ENSURE(cpg_test_asserts == a0 + 4);
-    for (int k = 0; k < 18; ++k)
+    for (int k = 0; k < 22; ++k)
     {
         bad = d;
         switch (k)
         {
+        case 18:
+            bad.level_gain = S(-0.1);
+            break;
+        case 19:
+            bad.level_gain = S(1.5);
+            break;
+        case 20:
+            bad.level_shank_ratio = S(0.0);
+            break;
+        case 21:
+            bad.level_offset_max = S(0.6);
+            break;
         case 14:
             bad.phase_coupling = S(-1.0);
             break;
@@ -448,6 +460,9 @@ static int test_controller_bad_defs(void)
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
     bad = d;
     bad.phase_error_max = cpg_test_inf();
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
+    bad = d;
+    bad.level_gain = cpg_test_nan();
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, w_nan, 2 * NB),
                          CPG_ERR_NUMERIC);
@@ -583,6 +598,64 @@ static int test_controller_phase_coupling(void)
     printf("     coupled ticks: %d shifted, %d clamped, %d near a turning point\n", shifted,
            clamped, skipped);
     CPG_ENSURE(shifted > 50 && clamped > 20 && skipped > 0);
+    return 0;
+}
+
+/* Hip level calibration: the hips read a level double-support posture (mirror-image
+ * legs) plus a common error e. The corrected legs are that posture rotated by
+ * e - c, whose foot slope is -tan(e - c) (test_gait_foot_slope), so each heel strike
+ * gives c <- clamp(c + g tan(e - c), +-level_offset_max); between strikes c holds, and
+ * the PD sees the corrected hip angle. Off (gain 0) c stays 0. */
+static int test_controller_level(void)
+{
+#if defined(CPG_FIXED_POINT)
+    const double tol = 1e-3;
+#else
+    const double tol = 1e-5;
+#endif
+    const double g = 0.5, cmax = 0.02;
+    const double errors[2] = {0.015, -0.05}; /* within the clamp, beyond it */
+    for (int c_i = 0; c_i < 3; ++c_i)
+    {
+        const double e = errors[c_i == 2 ? 0 : c_i];
+        cpg_controller_def d = walk_def(false);
+        d.level_gain = S(c_i == 2 ? 0.0 : g);
+        d.level_offset_max = S(cmax);
+        d.level_shank_ratio = S(0.95);
+        cpg_controller ctl;
+        CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+        cpg_sensors in;
+        memset(&in, 0, sizeof in);
+        in.q[CPG_JOINT_L_HIP] = S(-0.25 + e);
+        in.q[CPG_JOINT_R_HIP] = S(0.25 + e);
+        in.q[CPG_JOINT_L_KNEE] = S(0.0); /* straight legs: mirror images */
+        in.q[CPG_JOINT_R_KNEE] = S(0.0);
+        cpg_output out;
+        double c = 0.0;
+        int strikes = 0;
+        for (long i = 0; i < 8 * T_TICKS; ++i)
+        {
+            const double c_used = c; /* this tick's correction: the update is for the next */
+            contacts(i, in.contact);
+            CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+            if (out.heel_strike != CPG_LEG_NONE && c_i != 2)
+            {
+                c = fmax(-cmax, fmin(cmax, c + g * tan(e - c)));
+                ++strikes;
+            }
+            CPG_ENSURE_NEAR(D(ctl.hip_offset), c, tol);
+            /* the PD of the left hip acts on the corrected reading */
+            const double kp = D(d.pd[CPG_TYPE_HIP].kp), kd = D(d.pd[CPG_TYPE_HIP].kd);
+            const double tau =
+                kp * (D(out.q_des[0]) - (D(in.q[0]) - c_used)) + kd * D(out.qd_des[0]);
+            if (fabs(tau) < D(d.pd[CPG_TYPE_HIP].tau_max))
+                CPG_ENSURE_NEAR(D(out.torque[0]), tau, TOL_TAU + kp * tol);
+        }
+        if (c_i == 0)
+            CPG_ENSURE(strikes >= 7 && fabs(c - e) < 1e-3); /* converged to the error */
+        if (c_i == 1)
+            CPG_ENSURE(c == -cmax);
+    }
     return 0;
 }
 
@@ -1108,6 +1181,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_more_refusals);
     CPG_RUN(test_controller_run_us_arguments);
     CPG_RUN(test_controller_phase_coupling);
+    CPG_RUN(test_controller_level);
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_online_learning);
     CPG_RUN(test_controller_determinism);

@@ -31,6 +31,18 @@
 /// (first order; skipped where |dq_des/dphi| < 0.05 rad per rad). The heel-strike
 /// reset (18) and the frequency update (19, 20) are unchanged.
 ///
+/// Hip level calibration (level_gain > 0; a deviation from the paper, off by default,
+/// sim_box2d/README.md "Frequency targets" has the evidence): at each heel strike
+/// (double support) the slope of the line between the feet is computed from the
+/// corrected joint angles (cpg_gait_foot_slope, legs of thigh length 1 and shank
+/// level_shank_ratio) and the hip offset estimate moves toward the value that levels it,
+///   hip_offset <- clamp(hip_offset - level_gain * slope, +-level_offset_max),
+/// and hip_offset is subtracted from both hip readings before every other use. On
+/// level ground with the torso upright this removes a constant error common to both
+/// hip encoders (which otherwise moves the walking frequency by about 2.5 % per mrad);
+/// on a slope it would level the feet with the ground, hence the clamp (20 mrad: the
+/// calibration errors of the target, while a 3 deg uphill still walks).
+///
 /// On-line learning (learn = true): each tick also treats the measured joint
 /// motion as a demonstration (kinesthetic teaching) and runs one RLS update of
 /// the joint type's regressor per joint.
@@ -50,6 +62,9 @@
 /// | startup_leg      | CPG_LEG_LEFT     | left, right         | -     |
 /// | phase_coupling   | 0 (off)          | [0, 1000], k_c dt_max <= 1 | 1/s |
 /// | phase_error_max  | 0.5              | [1e-3, pi]          | rad   |
+/// | level_gain       | 0 (off)          | [0, 1]              | -     |
+/// | level_shank_ratio| 1                | [1e-3, 10]          | -     |
+/// | level_offset_max | 0.02             | [0, 0.5]            | rad   |
 /// | q_limit          | 2 pi             | [1e-3, 1000]        | rad   |
 /// | dt_max           | 0.02             | [CPG_DT_MIN, CPG_DT_MAX] | s |
 /// Outside: CPG_ERR_ARG (non-finite: CPG_ERR_NUMERIC), in both builds; every
@@ -139,9 +154,12 @@ typedef struct cpg_controller_def
     int startup_leg;                 ///< Leading leg (cpg_leg).
     cpg_scalar phase_coupling; ///< k_c of the phase coupling, >= 0, k_c dt_max <= 1, 0 = off [1/s].
     cpg_scalar phase_error_max; ///< Clamp of the robot-phase error, in (0, pi] [rad].
-    cpg_scalar q_limit;         ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
-    cpg_scalar dt_max;          ///< Largest accepted dt, > 0 [s].
-    uint32_t internal_cookie;   ///< Set by cpg_controller_default_def(); do not touch.
+    cpg_scalar level_gain; ///< Hip level calibration gain per heel strike, [0, 1], 0 = off [-].
+    cpg_scalar level_shank_ratio; ///< Shank length over thigh length, (0, 10] [-].
+    cpg_scalar level_offset_max;  ///< Clamp of the hip offset estimate, [0, 0.5] [rad].
+    cpg_scalar q_limit;           ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
+    cpg_scalar dt_max;            ///< Largest accepted dt, > 0 [s].
+    uint32_t internal_cookie;     ///< Set by cpg_controller_default_def(); do not touch.
 } cpg_controller_def;
 
 /// The part of the def the controller keeps after init (the gait, lwr and pd
@@ -156,6 +174,9 @@ typedef struct cpg_controller_kept
     int startup_leg;                 ///< cpg_leg.
     cpg_scalar phase_coupling;       ///< [1/s]
     cpg_scalar phase_error_max;      ///< [rad]
+    cpg_scalar level_gain;           ///< [-]
+    cpg_scalar level_shank_ratio;    ///< [-]
+    cpg_scalar level_offset_max;     ///< [rad]
     cpg_scalar q_limit;              ///< [rad]
     cpg_scalar dt_max;               ///< [s]
     bool learn;                      ///< On-line learning.
@@ -173,6 +194,7 @@ typedef struct cpg_controller
     cpg_scalar cycle_z[CPG_TYPE_COUNT][2]; ///< Limit-cycle z at phase 0 and pi [rad].
     cpg_scalar q_start[CPG_JOINT_COUNT];   ///< Posture at the first tick [rad].
     cpg_scalar time;                       ///< Time since init or reset [s].
+    cpg_scalar hip_offset; ///< Hip calibration estimate, subtracted from both hip readings [rad].
 #if defined(CPG_FIXED_POINT)
     uint32_t time_sub; ///< time below one LSB [2^-28 s].
 #endif
