@@ -36,7 +36,16 @@ cpg_controller_def cpg_controller_default_def(void)
 {
     cpg_controller_def d;
     memset(&d, 0, sizeof d);
-    d.lwr = cpg_lwr_default_def();
+    /* field by field: a struct copy may carry the callee's padding bytes, and a def is
+     * compared byte for byte (tests/python/test_bindings.py) */
+    const cpg_lwr_def lwr = cpg_lwr_default_def();
+    d.lwr.n_basis = lwr.n_basis;
+    d.lwr.kernel = lwr.kernel;
+    d.lwr.h = lwr.h;
+    d.lwr.psi_min = lwr.psi_min;
+    d.lwr.lambda = lwr.lambda;
+    d.lwr.p0 = lwr.p0;
+    d.lwr.internal_cookie = lwr.internal_cookie;
     d.lwr.learn = false;
     d.weights[CPG_TYPE_HIP] = NULL;
     d.weights[CPG_TYPE_KNEE] = NULL;
