@@ -64,10 +64,11 @@ extern "C"
         double kd;              ///< Both joint types [N m s/rad].
         double phase_coupling;  ///< k_c of the controller's phase coupling, 0 = off [1/s].
         double phase_error_max; ///< Clamp of the coupling's robot-phase error, (0, pi] [rad].
-        double level_gain;   ///< Hip level calibration gain per heel strike, [0, 1], 0 = off [-].
-        double tau_max;      ///< Torque limit per joint [N m].
-        int torso_locked;    ///< 1: boom holds torso pitch; 0: free pitch.
-        int actuation;       ///< cpg_sim_actuation.
+        double level_gain; ///< Hip level calibration gain per heel strike, [0, 1], 0 = off [-].
+        double level_offset_max; ///< Clamp of the hip level calibration's estimate, [0, 0.5] [rad].
+        double tau_max;          ///< Torque limit per joint [N m].
+        int torso_locked;        ///< 1: boom holds torso pitch; 0: free pitch.
+        int actuation;           ///< cpg_sim_actuation.
         double refractory_s; ///< Heel strikes closer than this to the previous one are ignored [s].
         double startup_duration;  ///< Controller start-up move [s] (0: CPG from t = 0).
         double startup_knee_lift; ///< [rad]

@@ -68,6 +68,7 @@ extern "C"
         c.phase_coupling = D(d.phase_coupling);
         c.phase_error_max = D(d.phase_error_max);
         c.level_gain = D(d.level_gain);
+        c.level_offset_max = D(d.level_offset_max);
         c.tau_max = D(d.pd[CPG_TYPE_HIP].tau_max);
         c.refractory_s = D(d.gait.refractory_s);
         c.startup_duration = D(d.startup_duration);

@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+"""Frequency ablation (sim_box2d/README.md, "Frequency targets"): the final omega of 60 s walks
+from standing for the conditions of the issue-12 rows that decide between settings (the
+robot, calibration, the 3 deg slope), for the defaults and for the settings they were chosen
+against: the level calibration off, its clamp at 0.1 rad, phase couplings k_c 2 / 4 / 16.
+One line per setting; each cell is the final omega [rad/s] and its deviation from the row's
+reference (robot rows: the pendulum estimate of that robot; calibration rows: the setting's
+own nominal walk), or the fall time, or "stops" when the walk ends below half the nominal
+speed (cpg.robustness' survival rule). Writes OUT/results.txt.
+Usage: experiments/frequency_ablation.py [--out DIR]  (~20 s on 2 cores)"""
+from __future__ import annotations
+
+import common
+from cpg import walks
+
+SETTINGS = (("defaults (k_c 8, level 0.3, clamp 0.02 rad)", {}),
+            ("level calibration off", {"level_gain": 0.0}),
+            ("level clamp 0.1 rad", {"level_offset_max": 0.1}),
+            ("k_c 2", {"phase_coupling": 2.0}),
+            ("k_c 4", {"phase_coupling": 4.0}),
+            ("k_c 16", {"phase_coupling": 16.0}))
+CONDITIONS = (("nominal", {}), ("leg x0.8", {"leg_scale": 0.8}), ("leg x1.25", {"leg_scale": 1.25}),
+              ("torso x0.5", {"torso_mass": 0.5}), ("torso x1.5", {"torso_mass": 1.5}),
+              ("hips +10 mrad", {"encoder_offset": (0.01, 0.0)}),
+              ("hips -10 mrad", {"encoder_offset": (-0.01, 0.0)}),
+              ("knees +10 mrad", {"encoder_offset": (0.0, 0.01)}),
+              ("uphill 3 deg", {"slope": 3.0, "terrain_at": 0.3}))
+CALIBRATION = ("hips", "knees")
+
+
+def main() -> None:
+    a = common.parse(common.parser("frequency_ablation", __doc__))
+    jobs = [walks.options(a.model, **dict(kw, **c)) for _, kw in SETTINGS for _, c in CONDITIONS]
+    res = iter(walks.run(jobs, 60.0, a.processes))
+    with common.results(a.out / "results.txt"):
+        print("%-44s " % "setting" + " | ".join("%-18s" % n for n, _ in CONDITIONS))
+        for name, _ in SETTINGS:
+            runs = [next(res) for _ in CONDITIONS]
+            nom = runs[0]
+            w_nom = walks.final_omega(nom["omega_per_step_rad_s"])
+            cells = []
+            for (cname, _), s in zip(CONDITIONS, runs):
+                if s["fell"]:
+                    cells.append("fell at %.1f s" % s["fall_time_s"])
+                    continue
+                w = walks.final_omega(s["omega_per_step_rad_s"])
+                ref = w_nom if cname.startswith(CALIBRATION) else s["omega_pendulum_rad_s"]
+                stop = " stops" if s["speed_m_s"] < 0.5 * nom["speed_m_s"] else ""
+                cells.append("%.2f (%+.0f %%)%s" % (w, 100.0 * (w / ref - 1.0), stop))
+            print("%-44s " % name + " | ".join("%-18s" % c for c in cells), flush=True)
+
+
+if __name__ == "__main__":
+    main()
