@@ -183,7 +183,7 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
     s = cpg_status_worst(s, cpg_check_range(d->phase_error_max, CPG_S(1e-3), CPG_PI));
     s = cpg_status_worst(s, cpg_check_range(d->level_gain, CPG_S(0.0), CPG_S(1.0)));
     s = cpg_status_worst(
-        s, cpg_check_range(d->level_shank_ratio, CPG_S(1e-3), CPG_GAIT_SHANK_RATIO_MAX));
+        s, cpg_check_range(d->level_shank_ratio, CPG_S(1e-3), CPG_CONTROLLER_SHANK_RATIO_MAX));
     s = cpg_status_worst(s, cpg_check_range(d->level_offset_max, CPG_S(0.0), CPG_S(0.5)));
     s = cpg_status_worst(s, cpg_check_range(d->q_limit, CPG_S(1e-3), CPG_S(1000.0)));
     s = cpg_status_worst(s, cpg_check_range(d->dt_max, CPG_DT_MIN, CPG_DT_MAX));
@@ -381,16 +381,29 @@ static cpg_status controller_phase_couple(cpg_controller *ctl, const cpg_sensors
     return cpg_gait_shift_phase(&ctl->gait, cpg_tstep_mul(cpg_mul(d->phase_coupling, dphi_r), ts));
 }
 
-/* Hip level calibration at a heel strike (controller.h): in is already corrected by
- * the current estimate. No slope (feet above each other) leaves it as it is. */
+/* Hip level calibration at a heel strike (controller.h): in is already corrected by the
+ * current estimate. The slope of the line between the feet in the torso frame, legs of
+ * thigh 1 and shank r: thigh angle from the downward vertical th = -q_hip (forward +),
+ * shank sh = th - q_knee, foot (sin th + r sin sh, -(cos th + r cos sh)). Feet less than
+ * 0.1 thigh lengths apart in x give no slope: the estimate is left as it is. */
 static void controller_level(cpg_controller *ctl, const cpg_sensors *in)
 {
     const cpg_controller_kept *d = &ctl->def;
-    cpg_scalar slope = CPG_S(0.0);
-    if (d->level_gain <= CPG_S(0.0) ||
-        cpg_gait_foot_slope(in->q, d->level_shank_ratio, &slope) != CPG_OK)
+    if (d->level_gain <= CPG_S(0.0))
         return;
-    ctl->hip_offset = cpg_clamp(cpg_sub(ctl->hip_offset, cpg_mul(d->level_gain, slope)),
+    cpg_scalar dx = CPG_S(0.0), dy = CPG_S(0.0);
+    for (int j = CPG_JOINT_L_HIP; j <= CPG_JOINT_R_HIP; j += 2)
+    {
+        const cpg_scalar th = cpg_neg(in->q[j]);
+        const cpg_scalar sh = cpg_sub(th, in->q[j + 1]);
+        const cpg_scalar x = cpg_add(cpg_sin(th), cpg_mul(d->level_shank_ratio, cpg_sin(sh)));
+        const cpg_scalar y = cpg_add(cpg_cos(th), cpg_mul(d->level_shank_ratio, cpg_cos(sh)));
+        dx = j == CPG_JOINT_L_HIP ? cpg_neg(x) : cpg_add(dx, x); /* x_R - x_L */
+        dy = j == CPG_JOINT_L_HIP ? y : cpg_sub(dy, y);          /* y_R - y_L (y = -...) */
+    }
+    if (cpg_abs(dx) < CPG_S(0.1))
+        return;
+    ctl->hip_offset = cpg_clamp(cpg_sub(ctl->hip_offset, cpg_div(cpg_mul(d->level_gain, dy), dx)),
                                 cpg_neg(d->level_offset_max), d->level_offset_max);
 }
 

@@ -229,26 +229,3 @@ cpg_status cpg_gait_set_omega(cpg_gait *gait, cpg_scalar omega)
         gait->osc[j].omega = omega;
     return CPG_OK;
 }
-
-cpg_status cpg_gait_foot_slope(const cpg_scalar *q, cpg_scalar shank_ratio, cpg_scalar *slope)
-{
-    CPG_CHECK(q != NULL && slope != NULL, CPG_ERR_ARG);
-    cpg_status s = cpg_check_values(q, CPG_JOINT_COUNT);
-    s = cpg_status_worst(s, cpg_check_range(shank_ratio, CPG_S(1e-3), CPG_GAIT_SHANK_RATIO_MAX));
-    if (s != CPG_OK)
-        return s;
-    cpg_scalar x[CPG_LEG_COUNT], y[CPG_LEG_COUNT];
-    for (int leg = 0; leg < CPG_LEG_COUNT; ++leg)
-    {
-        const int hip = leg == CPG_LEG_LEFT ? CPG_JOINT_L_HIP : CPG_JOINT_R_HIP;
-        const cpg_scalar th = cpg_neg(q[hip]);
-        const cpg_scalar sh = cpg_sub(th, q[hip + 1]);
-        x[leg] = cpg_add(cpg_sin(th), cpg_mul(shank_ratio, cpg_sin(sh)));
-        y[leg] = cpg_neg(cpg_add(cpg_cos(th), cpg_mul(shank_ratio, cpg_cos(sh))));
-    }
-    const cpg_scalar dx = cpg_sub(x[CPG_LEG_RIGHT], x[CPG_LEG_LEFT]);
-    if (cpg_abs(dx) < CPG_S(0.1))
-        return CPG_ERR_NUMERIC; /* feet above each other: no slope */
-    *slope = cpg_div(cpg_sub(y[CPG_LEG_RIGHT], y[CPG_LEG_LEFT]), dx);
-    return CPG_OK;
-}

@@ -601,9 +601,79 @@ static int test_controller_phase_coupling(void)
     return 0;
 }
 
+/* hip_offset after the first tick (a left heel strike) of a fresh controller whose
+ * sensors read q: -gain * slope(q) (controller.h), with the clamp wide open. */
+static int level_after_strike(const cpg_scalar *q, double gain, double ratio, double *offset)
+{
+    cpg_controller_def d = walk_def(false);
+    d.level_gain = S(gain);
+    d.level_shank_ratio = S(ratio);
+    d.level_offset_max = S(0.5);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    memcpy(in.q, q, sizeof in.q);
+    contacts(0, in.contact);
+    cpg_output out;
+    CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+    CPG_ENSURE(out.heel_strike == CPG_LEG_LEFT);
+    *offset = D(ctl.hip_offset);
+    return 0;
+}
+
+/* The slope of the level calibration against geometry: mirror-image legs are level; the
+ * chord of a straight leg swung by 0.5 rad about the hip beside a vertical one has the
+ * slope tan(0.25) (isosceles triangle); a common hip error e rotates both legs, so the
+ * slope becomes tan(atan(slope) - e) whatever the knees; feet above each other (|dx| <
+ * 0.1 thigh lengths) give no update. */
+static int test_controller_level_geometry(void)
+{
+#if defined(CPG_FIXED_POINT)
+    const double tol = 4e-4; /* table sin/cos (scalar.c) through a division by ~0.5 */
+#else
+    const double tol = 2e-6;
+#endif
+    const double g = 0.5;
+    double c = 1.0;
+    const cpg_scalar mirror[CPG_JOINT_COUNT] = {S(-0.3), S(0.2), S(0.3), S(-0.2)};
+    CPG_ENSURE(level_after_strike(mirror, g, 0.95, &c) == 0);
+    CPG_ENSURE_NEAR(c, 0.0, tol);
+    const cpg_scalar chord[CPG_JOINT_COUNT] = {S(0.0), S(0.0), S(-0.5), S(0.0)};
+    CPG_ENSURE(level_after_strike(chord, g, 1.0, &c) == 0);
+    CPG_ENSURE_NEAR(c, -g * tan(0.25), tol);
+    const cpg_scalar above[CPG_JOINT_COUNT] = {S(0.1), S(0.3), S(0.12), S(0.33)}; /* dx -0.065 */
+    CPG_ENSURE(level_after_strike(above, g, 1.0, &c) == 0);
+    CPG_ENSURE(c == 0.0);
+    uint32_t seed = 12345u;
+    for (int n = 0; n < 10; ++n)
+    {
+        double u[6];
+        for (int k = 0; k < 6; ++k)
+        {
+            seed = seed * 1664525u + 1013904223u;
+            u[k] = (double)(seed >> 8) / 16777216.0; /* uniform in [0, 1) */
+        }
+        const double e = 0.04 * (u[0] - 0.5), r = 0.5 + u[1];
+        cpg_scalar a[CPG_JOINT_COUNT], b[CPG_JOINT_COUNT];
+        a[CPG_JOINT_L_HIP] = S(-0.2 - 0.2 * u[2]);
+        a[CPG_JOINT_R_HIP] = S(0.2 + 0.2 * u[3]);
+        a[CPG_JOINT_L_KNEE] = S(0.4 * u[4]);
+        a[CPG_JOINT_R_KNEE] = S(0.4 * u[5]);
+        memcpy(b, a, sizeof a);
+        b[CPG_JOINT_L_HIP] = S(D(a[CPG_JOINT_L_HIP]) + e);
+        b[CPG_JOINT_R_HIP] = S(D(a[CPG_JOINT_R_HIP]) + e);
+        double ca = 0.0, cb = 0.0;
+        CPG_ENSURE(level_after_strike(a, g, r, &ca) == 0);
+        CPG_ENSURE(level_after_strike(b, g, r, &cb) == 0);
+        CPG_ENSURE_NEAR(cb, -g * tan(atan(-ca / g) - e), 2.0 * tol);
+    }
+    return 0;
+}
+
 /* Hip level calibration: the hips read a level double-support posture (mirror-image
  * legs) plus a common error e. The corrected legs are that posture rotated by
- * e - c, whose foot slope is -tan(e - c) (test_gait_foot_slope), so each heel strike
+ * e - c, whose foot slope is -tan(e - c) (test_controller_level_geometry), so each heel strike
  * gives c <- clamp(c + g tan(e - c), +-level_offset_max); between strikes c holds, and
  * the PD sees the corrected hip angle. Off (gain 0) c stays 0. */
 static int test_controller_level(void)
@@ -1182,6 +1252,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_run_us_arguments);
     CPG_RUN(test_controller_phase_coupling);
     CPG_RUN(test_controller_level);
+    CPG_RUN(test_controller_level_geometry);
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_online_learning);
     CPG_RUN(test_controller_determinism);

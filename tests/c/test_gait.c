@@ -596,58 +596,6 @@ static int test_gait_start_and_shift(void)
     return 0;
 }
 
-/* cpg_gait_foot_slope against geometry: mirror-image legs are level; the chord of
- * a straight leg swung by 0.5 rad about the hip beside a vertical one has the slope
- * tan(0.25) (isosceles triangle); a common hip error e rotates both legs, so the
- * slope becomes tan(atan(slope) - e) whatever the knees; bad inputs leave *slope. */
-static int test_gait_foot_slope(void)
-{
-#if defined(CPG_FIXED_POINT)
-    const double tol = 4e-4; /* table sin/cos (scalar.c) through a division by ~0.5 */
-#else
-    const double tol = 2e-6;
-#endif
-    cpg_scalar slope = S(0.0);
-    cpg_scalar q[CPG_JOINT_COUNT] = {S(-0.3), S(0.2), S(0.3), S(-0.2)}; /* mirror images */
-    CPG_ENSURE_OK(cpg_gait_foot_slope(q, S(0.95), &slope));
-    CPG_ENSURE_NEAR(D(slope), 0.0, tol);
-    cpg_scalar chord[CPG_JOINT_COUNT] = {S(0.0), S(0.0), S(-0.5), S(0.0)};
-    CPG_ENSURE_OK(cpg_gait_foot_slope(chord, S(1.0), &slope));
-    CPG_ENSURE_NEAR(D(slope), tan(0.25), tol);
-    for (int n = 0; n < 20; ++n)
-    {
-        const double e = 0.002 * lcg(-10, 10);
-        const double r = 0.5 + 0.05 * lcg(0, 20);
-        cpg_scalar a[CPG_JOINT_COUNT], b[CPG_JOINT_COUNT];
-        a[CPG_JOINT_L_HIP] = S(-0.2 - 0.01 * lcg(0, 20));
-        a[CPG_JOINT_R_HIP] = S(0.2 + 0.01 * lcg(0, 20));
-        a[CPG_JOINT_L_KNEE] = S(0.01 * lcg(0, 40));
-        a[CPG_JOINT_R_KNEE] = S(0.01 * lcg(0, 40));
-        memcpy(b, a, sizeof a);
-        b[CPG_JOINT_L_HIP] = S(D(a[CPG_JOINT_L_HIP]) + e);
-        b[CPG_JOINT_R_HIP] = S(D(a[CPG_JOINT_R_HIP]) + e);
-        cpg_scalar sa, sb;
-        CPG_ENSURE_OK(cpg_gait_foot_slope(a, S(r), &sa));
-        CPG_ENSURE_OK(cpg_gait_foot_slope(b, S(r), &sb));
-        CPG_ENSURE_NEAR(D(sb), tan(atan(D(sa)) - e), 2.0 * tol);
-    }
-    long a0 = cpg_test_asserts;
-    CPG_ENSURE_STATUS(cpg_gait_foot_slope(NULL, S(1.0), &slope), CPG_ERR_ARG);
-    CPG_ENSURE_STATUS(cpg_gait_foot_slope(q, S(1.0), NULL), CPG_ERR_ARG);
-    CPG_ENSURE(cpg_test_asserts == a0 + 2);
-    slope = S(0.125);
-    CPG_ENSURE_STATUS(cpg_gait_foot_slope(q, S(0.0), &slope), CPG_ERR_ARG);
-    CPG_ENSURE_STATUS(cpg_gait_foot_slope(q, S(10.5), &slope), CPG_ERR_ARG);
-    const cpg_scalar above[CPG_JOINT_COUNT] = {S(0.1), S(0.3), S(0.12), S(0.33)}; /* dx -0.065 */
-    CPG_ENSURE_STATUS(cpg_gait_foot_slope(above, S(1.0), &slope), CPG_ERR_NUMERIC);
-#if CPG_TEST_HAS_NAN
-    q[CPG_JOINT_R_KNEE] = cpg_test_nan();
-    CPG_ENSURE_STATUS(cpg_gait_foot_slope(q, S(1.0), &slope), CPG_ERR_NUMERIC);
-#endif
-    CPG_ENSURE(slope == S(0.125));
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
     cpg_test_init(argc, argv);
@@ -663,6 +611,5 @@ int main(int argc, char **argv)
     CPG_RUN(test_gait_paper_literal_golden);
     CPG_RUN(test_gait_no_adapt_and_set_omega);
     CPG_RUN(test_gait_bad_inputs);
-    CPG_RUN(test_gait_foot_slope);
     return cpg_test_finish(cpg_failures);
 }

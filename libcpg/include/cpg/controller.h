@@ -33,9 +33,12 @@
 ///
 /// Hip level calibration (level_gain > 0; a deviation from the paper, off by default,
 /// sim_box2d/README.md "Frequency targets" has the evidence): at each heel strike
-/// (double support) the slope of the line between the feet is computed from the
-/// corrected joint angles (cpg_gait_foot_slope, legs of thigh length 1 and shank
-/// level_shank_ratio) and the hip offset estimate moves toward the value that levels it,
+/// (double support) the slope of the line between the feet in the torso frame is computed
+/// from the corrected joint angles, for legs of thigh length 1 and shank level_shank_ratio,
+///   th = -q_hip (thigh from the downward vertical, forward +), sh = th - q_knee,
+///   foot = (sin th + r sin sh, -(cos th + r cos sh)), slope = (y_R - y_L) / (x_R - x_L)
+/// (none when |x_R - x_L| < 0.1), and the hip offset estimate moves toward the value that
+/// levels it (a common error e on both hip readings rotates both legs: slope -tan e),
 ///   hip_offset <- clamp(hip_offset - level_gain * slope, +-level_offset_max),
 /// and hip_offset is subtracted from both hip readings before every other use. On
 /// level ground with the torso upright this removes a constant error common to both
@@ -108,6 +111,8 @@ typedef enum cpg_mode
 
 /// Longest accepted start-up duration and timeout [s]; shortest non-zero start-up [s].
 #define CPG_CONTROLLER_TIME_MAX CPG_S(60.0)
+/// Largest accepted level_shank_ratio [-].
+#define CPG_CONTROLLER_SHANK_RATIO_MAX CPG_S(10.0)
 #define CPG_CONTROLLER_STARTUP_MIN CPG_S(1e-3)
 
 /// Caller storage in cpg_scalar elements: one regressor per joint type, the

@@ -141,27 +141,6 @@ CPG_API cpg_status cpg_gait_start(cpg_gait *gait, int leg, const bool *contact,
 /// pi apart; phases wrapped into [0, 2pi)).
 /// @return CPG_OK, CPG_ERR_ARG (NULL, out of range), CPG_ERR_NUMERIC (not finite).
 CPG_API cpg_status cpg_gait_shift_phase(cpg_gait *gait, cpg_scalar shift);
-/// Largest accepted shank-to-thigh length ratio of cpg_gait_foot_slope [-].
-#define CPG_GAIT_SHANK_RATIO_MAX CPG_S(10.0)
-
-/// Slope of the line from the left foot to the right foot in the torso frame,
-/// from the four joint angles of a leg of unit thigh and a shank of shank_ratio:
-///   thigh angle from the downward vertical th = -q_hip (forward +),
-///   shank angle sh = th - q_knee,
-///   foot = (sin th + r sin sh, -(cos th + r cos sh)),
-///   slope = (y_R - y_L) / (x_R - x_L).
-/// In double support on level ground with the torso upright the slope is 0; a
-/// constant error e on both hip readings rotates both legs and gives a slope of
-/// -e (to first order), so it measures a hip calibration error (the lengths cancel
-/// but for their ratio).
-/// @param[in] q joint angles, robot convention (CPG_JOINT_COUNT) [rad]
-/// @param[in] shank_ratio l_shank / l_thigh, in (0, CPG_GAIT_SHANK_RATIO_MAX] [-]
-/// @param[out] slope [-] (dy/dx)
-/// @return CPG_OK, CPG_ERR_ARG (NULL, ratio out of range, |q| > CPG_VALUE_MAX),
-///         CPG_ERR_NUMERIC (non-finite, or the feet less than 0.1 thigh lengths apart in x:
-///         no slope); on error *slope is unchanged.
-CPG_API cpg_status cpg_gait_foot_slope(const cpg_scalar *q, cpg_scalar shank_ratio,
-                                       cpg_scalar *slope);
 /// Set the shared frequency estimate, in [CPG_OSC_OMEGA_MIN, CPG_OSC_OMEGA_MAX] [rad/s].
 CPG_API cpg_status cpg_gait_set_omega(cpg_gait *gait, cpg_scalar omega);
 
