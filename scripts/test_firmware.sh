@@ -73,7 +73,7 @@ echo "== firmware: compare.py refuses NaN, inf, missing/extra lines, empty logs;
 
 echo "== firmware: flash budget of libcpg in the learning-capable images (recorded with headroom;"
 echo "   the M4F runtime image is gated with the other figures below)"
-for t in m4:9216 m0:36864; do
+for t in m4:9632 m0:38480; do  # +404 / +1,604 B for the level calibration (issue 12)
   IFS=: read -r core budget <<<"$t"
   fl=$("$PY" firmware_stub/tools/mapsize.py $B/$core/firmware_stub/cpg_fw.map | awk '{print $12}')
   if [ "$fl" -le "$budget" ]; then echo "$core: libcpg flash $fl B <= budget $budget B"
