@@ -153,8 +153,7 @@ static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scal
         for (int k = 0; k < n; ++k)
         {
             cpg_scalar c = cpg_mul(cpg_from_int(k), lwr->dc);
-            lwr->cos_c[k] = cpg_cos(c);
-            lwr->sin_c[k] = cpg_sin(c);
+            cpg_sincos(c, &lwr->sin_c[k], &lwr->cos_c[k]);
         }
     }
     cpg_lwr_reset(lwr);
@@ -237,7 +236,8 @@ cpg_status cpg_lwr_activations(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar *p
     if (s != CPG_OK)
         return s;
     cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
     for (int k = 0; k < lwr->n_basis; ++k)
         psi[k] = lwr_psi(lwr, k, phi_w, cphi, sphi);
     return CPG_OK;
@@ -250,7 +250,8 @@ cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg
     if (s != CPG_OK)
         return s;
     const cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
     const int n_win = 2 * lwr->n_half + 1;
     int k = lwr_window_start(lwr, phi_w);
     cpg_scalar num = CPG_S(0.0), den = CPG_S(0.0);
@@ -365,7 +366,8 @@ cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar
     if (s != CPG_OK)
         return s;
     const cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
     const cpg_scalar x0 = cpg_mul(r, cphi), x1 = cpg_mul(r, sphi);
     const int n_win = 2 * lwr->n_half + 1;
     int k = lwr_window_start(lwr, phi_w);
@@ -384,7 +386,8 @@ cpg_status cpg_lwr_basis_eval(const cpg_lwr *lwr, cpg_scalar phi, cpg_lwr_basis 
     if (n_win > CPG_LWR_MAX_WINDOW)
         return CPG_ERR_STORAGE;
     const cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
     int k = lwr_window_start(lwr, phi_w);
     basis->k0 = k;
     cpg_scalar den = CPG_S(0.0); /* summed in the order cpg_lwr_predict sums */
@@ -503,7 +506,8 @@ cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scal
     for (size_t i = 0; i < n; ++i)
     {
         const cpg_scalar phi_w = cpg_wrap_2pi(phi[i]);
-        const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+        cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
         const cpg_scalar x0 = cpg_mul(r[i], cphi), x1 = cpg_mul(r[i], sphi);
         int k = lwr_window_start(lwr, phi_w);
         for (int j = 0; j < n_win; ++j, k = (k + 1 == nb) ? 0 : k + 1)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-/* Scalar functions that are not inline. The float build uses libm through
- * scalar.h and needs nothing here. The fixed build implements its
+/* Scalar functions that are not inline. The float build has its own sin,
+ * cos and exp at the end of this file (scalar.h says why). The fixed build implements its
  * transcendentals with integer arithmetic only (no libm, no soft-float):
  *
  *   sin, cos  quarter-wave table of 257 entries in Q24 with linear
@@ -143,6 +143,13 @@ cpg_scalar cpg_sin(cpg_scalar x)
 cpg_scalar cpg_cos(cpg_scalar x)
 {
     return (fixed_sin_bam(fixed_bam(x) + 0x40000000u) + 128) >> 8;
+}
+
+void cpg_sincos(cpg_scalar x, cpg_scalar *s, cpg_scalar *c)
+{
+    const uint32_t u = fixed_bam(x); /* one angle reduction for both */
+    *s = (fixed_sin_bam(u) + 128) >> 8;
+    *c = (fixed_sin_bam(u + 0x40000000u) + 128) >> 8;
 }
 
 cpg_scalar cpg_exp(cpg_scalar x)
@@ -363,6 +370,97 @@ float cpg_fixed_to_float(cpg_scalar a)
     const uint32_t bits = sign | ((uint32_t)(p + 127 - 16) << 23) | (mant & 0x7FFFFFu);
     memcpy(&f, &bits, sizeof f);
     return f;
+}
+
+#else /* float */
+
+#include <string.h>
+
+/* Float sin, cos, exp (scalar.h says why not libm's). Polynomials fitted for
+ * this file (Lawson's iteration toward minimax relative error, float64, then
+ * rounded to float):
+ *   sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2) on |r| <= pi/4:
+ *     fit error of S 1.2e-7 relative (times r^2 <= 0.62 in the result),
+ *     of C 4.9e-8; the quadrant q = nearest(x 2/pi) and
+ *     r = x - q pi/2 in three parts (the first two exact for |q| < 2^10).
+ *   exp x = 2^n e^r, n = nearest(x / ln 2), r = x - n ln 2 in two parts
+ *     (|r| <= ln2/2), e^r = 1 + r + r^2 P(r): fit error of P 1.2e-7
+ *     relative, times r^2/2 <= 0.06 in the result.
+ * Measured against float64 libm by tests/c/test_scalar.c: sin/cos <= 2e-7
+ * absolute on [-8 pi, 8 pi], exp <= 2 ulp. */
+void cpg_sincos(cpg_scalar x, cpg_scalar *s, cpg_scalar *c)
+{
+    if (!(fabsf(x) <= 1024.0f))
+        x = cpg_wrap_2pi(x); /* large |x| (NaN stays NaN): fmodf is exact */
+    if (x != x)
+    {
+        *s = x;
+        *c = x;
+        return;
+    }
+    const float t = x * 0.636619772f; /* 2/pi */
+    const int q = (int)(t >= 0.0f ? t + 0.5f : t - 0.5f);
+    const float fq = (float)q;
+    /* pi/2 = 1.5703125 + 4.837512969970703125e-4 + 7.549789948768648e-8 */
+    float r = x - fq * 1.5703125f;
+    r = r - fq * 4.837512969970703125e-4f;
+    r = r - fq * 7.549789948768648e-8f;
+    const float z = r * r;
+    const float sn =
+        r + r * z * (-0.166666641831398f + z * (0.008332745172083378f + z * -0.00019587359565775841f));
+    const float cs = 1.0f - 0.5f * z +
+                     z * z * (0.0416666641831398f + z * (-0.0013888301327824593f +
+                                                         z * 2.4547607608838007e-05f));
+    switch ((unsigned)q & 3u)
+    {
+    case 0u:
+        *s = sn;
+        *c = cs;
+        break;
+    case 1u:
+        *s = cs;
+        *c = -sn;
+        break;
+    case 2u:
+        *s = -sn;
+        *c = -cs;
+        break;
+    default:
+        *s = -cs;
+        *c = sn;
+        break;
+    }
+}
+
+/* 2^n for n in [-126, 127], from its bits. */
+static float float_pow2(int n)
+{
+    const uint32_t bits = (uint32_t)(n + 127) << 23;
+    float f;
+    memcpy(&f, &bits, sizeof f);
+    return f;
+}
+
+cpg_scalar cpg_exp(cpg_scalar x)
+{
+    if (!(x <= 88.72f))
+        return x > 0.0f ? (float)INFINITY : x; /* overflow; NaN stays NaN */
+    if (x < -103.98f)
+        return 0.0f;
+    const float t = x * 1.44269504f; /* log2(e) */
+    const int n = (int)(t >= 0.0f ? t + 0.5f : t - 0.5f);
+    const float fn = (float)n;
+    /* ln 2 = 0.693359375 - 2.12194440e-4 (the first part exact times n) */
+    float r = x - fn * 0.693359375f;
+    r = r + fn * 2.12194440e-4f;
+    const float p =
+        0.5f + r * (0.16666577756404877f +
+                    r * (0.04166685417294502f +
+                         r * (0.008363140746951103f + r * 0.0013901269994676113f)));
+    const float e = 1.0f + r + r * r * p;
+    if (n < -126)
+        return e * float_pow2(n + 64) * float_pow2(-64); /* subnormal result */
+    return e * float_pow2(n);
 }
 
 #endif

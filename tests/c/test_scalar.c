@@ -71,6 +71,41 @@ static int test_scalar_exp(void)
     return 0;
 }
 
+#if !defined(CPG_FIXED_POINT)
+/* The float build's own sin, cos, exp (scalar.h) over their documented
+ * ranges: sin/cos 2e-7 absolute for |x| <= 1024 rad, exp 2 ulp relative
+ * over its whole normal range; NaN and inf propagate. */
+static int test_scalar_float_polynomials(void)
+{
+    worst = 0.0;
+    for (int i = -200000; i <= 200000; ++i)
+    {
+        const float x = (float)(1024.0 * i / 200000.0);
+        CPG_ENSURE(near(D(cpg_sin(x)), sin(D(x)), 2e-7));
+        CPG_ENSURE(near(D(cpg_cos(x)), cos(D(x)), 2e-7));
+    }
+    printf("     sin/cos |x| <= 1024 max error %.3g\n", worst);
+    double worst_ulp = 0.0;
+    for (int i = -200000; i <= 200000; ++i)
+    {
+        const float x = (float)(87.0 * i / 200000.0);
+        const double want = exp(D(x));
+        const double ulp = ldexp(1.0, ilogb(want) - 23);
+        const double e = fabs(D(cpg_exp(x)) - want) / ulp;
+        worst_ulp = e > worst_ulp ? e : worst_ulp;
+        CPG_ENSURE(e <= 2.0);
+    }
+    printf("     exp |x| <= 87 max error %.3g ulp\n", worst_ulp);
+    CPG_ENSURE(cpg_exp(-200.0f) == 0.0f && isinf(cpg_exp(100.0f)) && isnan(cpg_exp(NAN)));
+    CPG_ENSURE(cpg_exp(0.0f) == 1.0f);
+    CPG_ENSURE(isnan(cpg_sin(NAN)) && isnan(cpg_cos(INFINITY)));
+    float s, c;
+    cpg_sincos(1e6f, &s, &c); /* beyond 1024 rad: 3e-8 |x| (the float 2 pi) */
+    CPG_ENSURE(fabs(D(s) - sin(1e6)) < 0.03 && fabs(D(c) - cos(1e6)) < 0.03);
+    return 0;
+}
+#endif
+
 static int test_scalar_sqrt_log_acos(void)
 {
     for (int i = 1; i <= 20000; ++i)
@@ -137,6 +172,9 @@ int main(int argc, char **argv)
     int cpg_failures = 0;
     CPG_RUN(test_scalar_sin_cos);
     CPG_RUN(test_scalar_exp);
+#if !defined(CPG_FIXED_POINT)
+    CPG_RUN(test_scalar_float_polynomials);
+#endif
     CPG_RUN(test_scalar_sqrt_log_acos);
 #if defined(CPG_FIXED_POINT)
     CPG_RUN(test_scalar_fixed_arithmetic);

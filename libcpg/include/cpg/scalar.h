@@ -264,6 +264,8 @@ CPG_API cpg_scalar cpg_sqrt(cpg_scalar x);
 CPG_API cpg_scalar cpg_acos(cpg_scalar x);
 /// log(x); x <= 0 gives CPG_SCALAR_MIN; |error| <= 1 LSB [-].
 CPG_API cpg_scalar cpg_log(cpg_scalar x);
+/// sin(x) and cos(x) of one angle (one angle reduction), as cpg_sin, cpg_cos [-].
+CPG_API void cpg_sincos(cpg_scalar x, cpg_scalar *s, cpg_scalar *c);
 /// Wrap an angle into [0, 2pi) [rad]. Bounded, no division: the turn count
 /// comes from a multiply by 1/(2pi) and is corrected by one step either way.
 static inline cpg_scalar cpg_wrap_2pi(cpg_scalar x)
@@ -335,17 +337,29 @@ static inline cpg_scalar cpg_abs(cpg_scalar a)
 {
     return fabsf(a);
 }
+/* STYLE deviation (STYLE.md 4 names sinf/cosf/expf): sin, cos and exp are
+ * libcpg's own polynomials (src/scalar.c), because on a Cortex-M4F they cost a
+ * quarter of newlib's (scripts/bench_firmware.sh, PROFILE lines of
+ * firmware_stub/tools/cycles.py) and give the same bits on every host and
+ * target (the float replays then match the host bit for bit, where libms that
+ * differ by an ulp made them drift). Errors: sin, cos <= 2e-7 absolute for
+ * |x| <= 1024 rad (beyond, the reduction by the float 2 pi adds 3e-8 |x|); exp
+ * <= 2 ulp relative; checked against float64 libm by tests/c/test_scalar.c. */
+/// sin(x) and cos(x) of one angle [-].
+CPG_API void cpg_sincos(cpg_scalar x, cpg_scalar *s, cpg_scalar *c);
+/// exp(x): 0 below -103.9, inf above 88.72, NaN for NaN [-].
+CPG_API cpg_scalar cpg_exp(cpg_scalar x);
 static inline cpg_scalar cpg_sin(cpg_scalar x)
 {
-    return sinf(x);
+    cpg_scalar s, c;
+    cpg_sincos(x, &s, &c);
+    return s;
 }
 static inline cpg_scalar cpg_cos(cpg_scalar x)
 {
-    return cosf(x);
-}
-static inline cpg_scalar cpg_exp(cpg_scalar x)
-{
-    return expf(x);
+    cpg_scalar s, c;
+    cpg_sincos(x, &s, &c);
+    return c;
 }
 static inline cpg_scalar cpg_sqrt(cpg_scalar x)
 {
