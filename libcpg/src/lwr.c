@@ -507,7 +507,7 @@ cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scal
     {
         const cpg_scalar phi_w = cpg_wrap_2pi(phi[i]);
         cpg_scalar cphi, sphi;
-    cpg_sincos(phi_w, &sphi, &cphi);
+        cpg_sincos(phi_w, &sphi, &cphi);
         const cpg_scalar x0 = cpg_mul(r[i], cphi), x1 = cpg_mul(r[i], sphi);
         int k = lwr_window_start(lwr, phi_w);
         for (int j = 0; j < n_win; ++j, k = (k + 1 == nb) ? 0 : k + 1)
