@@ -26,6 +26,12 @@ static int leg_of(int joint)
     return joint < CPG_JOINT_R_HIP ? CPG_LEG_LEFT : CPG_LEG_RIGHT;
 }
 
+/* sign v for a robot sign of +1 or -1: the product, exactly, without a multiply */
+static cpg_scalar signed_by(cpg_scalar sign, cpg_scalar v)
+{
+    return sign < CPG_S(0.0) ? cpg_neg(v) : v;
+}
+
 size_t cpg_controller_storage_len(int n_basis, bool learn)
 {
     size_t n = cpg_lwr_storage_len(n_basis, learn);
@@ -352,10 +358,10 @@ static cpg_status controller_phase_couple(cpg_controller *ctl, const cpg_sensors
         return CPG_OK;
     const int j = leg == CPG_LEG_LEFT ? CPG_JOINT_L_HIP : CPG_JOINT_R_HIP;
     const cpg_scalar sign = d->sign[CPG_TYPE_HIP];
-    const cpg_scalar slope_w = cpg_mul(sign, ctl->dmp[j].ydot); /* dq_des/dphi * omega_hat */
+    const cpg_scalar slope_w = signed_by(sign, ctl->dmp[j].ydot); /* dq_des/dphi * omega_hat */
     if (cpg_abs(slope_w) < cpg_mul(CPG_S(0.05), ctl->gait.omega_hat))
         return CPG_OK; /* near a turning point the estimate is ill-conditioned */
-    const cpg_scalar err = cpg_sub(in->q[j], cpg_mul(sign, ctl->dmp[j].y));
+    const cpg_scalar err = cpg_sub(in->q[j], signed_by(sign, ctl->dmp[j].y));
     const cpg_scalar dphi_r = cpg_clamp(cpg_div(cpg_mul(err, ctl->gait.omega_hat), slope_w),
                                         cpg_neg(d->phase_error_max), d->phase_error_max);
     return cpg_gait_shift_phase(&ctl->gait, cpg_tstep_mul(cpg_mul(d->phase_coupling, dphi_r), ts));
@@ -400,7 +406,7 @@ static void controller_startup(const cpg_controller *ctl, cpg_output *out)
     {
         const int t = type_of(j);
         const int ph = leg_of(j) == lead ? 0 : 1;
-        const cpg_scalar target = cpg_mul(d->sign[t], ctl->cycle_y[t][ph]);
+        const cpg_scalar target = signed_by(d->sign[t], ctl->cycle_y[t][ph]);
         const cpg_scalar span = cpg_sub(target, ctl->q_start[j]);
         cpg_scalar qd = cpg_add(ctl->q_start[j], cpg_mul(b, span));
         cpg_scalar qdd = cpg_mul(bd, span);
@@ -425,7 +431,7 @@ static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors
     cpg_scalar f_target;
     cpg_dmp teacher = ctl->dmp[j];
     teacher.z = ctl->teach_z[j];
-    cpg_status s = cpg_dmp_teach(&teacher, cpg_mul(sign, in->q[j]), cpg_mul(sign, in->qd[j]),
+    cpg_status s = cpg_dmp_teach(&teacher, signed_by(sign, in->q[j]), signed_by(sign, in->qd[j]),
                                  ctl->gait.omega_hat, ts.dt, &f_target);
     ctl->teach_z[j] = teacher.z;
     if (s == CPG_OK)
@@ -471,8 +477,8 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
             s = cpg_lwr_predict_basis(&ctl->lwr[t], &basis, osc->r, &f);
         if (s == CPG_OK)
             s = cpg_dmp_step_f_ts(&ctl->dmp[j], osc, f, ts);
-        out->q_des[j] = cpg_mul(ctl->def.sign[t], ctl->dmp[j].y);
-        out->qd_des[j] = cpg_mul(ctl->def.sign[t], ctl->dmp[j].ydot);
+        out->q_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].y);
+        out->qd_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].ydot);
         if (CPG_ONLINE_LEARNING && s == CPG_OK && ctl->def.learn)
             s = controller_teach(ctl, j, in, ts, &basis);
     }

@@ -200,7 +200,8 @@ static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scala
     if (lwr->def.kernel == CPG_KERNEL_VON_MISES)
     {
         /* cos(phi - c) = cos phi cos c + sin phi sin c: no trig per kernel */
-        cpg_scalar cd = cpg_add(cpg_mul(cphi, lwr->cos_c[k]), cpg_mul(sphi, lwr->sin_c[k]));
+        const cpg_scalar cd =
+            cpg_add(cpg_mul_unit(lwr->cos_c[k], cphi), cpg_mul_unit(lwr->sin_c[k], sphi));
         return cpg_exp(cpg_mul(lwr->def.h, cpg_sub(cd, CPG_S(1.0))));
     }
     cpg_scalar d = cpg_sub(phi_w, cpg_mul(cpg_from_int(k), lwr->dc));
@@ -243,6 +244,22 @@ cpg_status cpg_lwr_activations(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar *p
     return CPG_OK;
 }
 
+/* Eq (6) from the window's sums: f = r (cos phi sum psi w0 + sin phi sum psi
+ * w1) / sum psi, the division as one reciprocal (shared by the regressors
+ * of one phase: cpg_lwr_basis keeps it). The nearest kernel is always in the
+ * window, so den >= psi(dc/2) > 0 for any usable width; guarded anyway. */
+static cpg_scalar lwr_f(cpg_scalar a0, cpg_scalar a1, cpg_scalar inv_den, cpg_scalar cphi,
+                        cpg_scalar sphi, cpg_scalar r)
+{
+    const cpg_scalar num = cpg_add(cpg_mul_unit(a0, cphi), cpg_mul_unit(a1, sphi));
+    return cpg_mul(r, cpg_mul(num, inv_den));
+}
+
+static cpg_scalar lwr_inv_den(cpg_scalar den)
+{
+    return den > CPG_S(1e-4) ? cpg_recip(den) : CPG_S(0.0);
+}
+
 cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f)
 {
     CPG_CHECK(lwr != NULL && f != NULL, CPG_ERR_ARG);
@@ -254,19 +271,18 @@ cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg
     cpg_sincos(phi_w, &sphi, &cphi);
     const int n_win = 2 * lwr->n_half + 1;
     int k = lwr_window_start(lwr, phi_w);
-    cpg_scalar num = CPG_S(0.0), den = CPG_S(0.0);
+    cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0);
+    cpg_scalar den = CPG_S(0.0);
     for (int i = 0; i < n_win; ++i)
     {
-        cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
-        cpg_scalar local = cpg_add(cpg_mul(lwr->w[2 * k], cphi), cpg_mul(lwr->w[2 * k + 1], sphi));
-        num = cpg_mac(psi, local, num);
+        const cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
+        a0 = cpg_add(a0, cpg_mul_unit(lwr->w[2 * k], psi));
+        a1 = cpg_add(a1, cpg_mul_unit(lwr->w[2 * k + 1], psi));
         den = cpg_add(den, psi);
         if (++k == lwr->n_basis)
             k = 0;
     }
-    /* the nearest kernel is always in the window, so den >= psi(dc/2) > 0 for
-     * any usable width; guard anyway */
-    *f = (den > CPG_S(1e-4)) ? cpg_mul(r, cpg_div(num, den)) : CPG_S(0.0);
+    *f = lwr_f(a0, a1, lwr_inv_den(den), cphi, sphi, r);
     return CPG_OK;
 }
 
@@ -295,7 +311,10 @@ static void lwr_bound_p(cpg_scalar *p, cpg_scalar p0)
     /* compared on exact squares (0.998 ~ 0.999^2) so the two square roots run
      * only when the clamp is active; sqrt(p00) sqrt(p11) stays in P format */
     const int64_t pp = cpg_mul_wide(p[0], p[2]);
-    if (cpg_mul_wide(p[1], p[1]) > pp - pp / 500)
+    const int64_t d = pp - cpg_mul_wide(p[1], p[1]); /* det in P format squared */
+    /* d < pp / 500 without a 64-bit division (a library call on Cortex-M0):
+     * d <= pp / 256 < 2^54 keeps 500 d in range */
+    if (d < 0 || (d <= (pp >> 8) && d * 500 < pp))
     {
         cpg_scalar lim = cpg_mul(CPG_S(0.999), cpg_mul(cpg_sqrt(p[0]), cpg_sqrt(p[2])));
         p[1] = cpg_clamp(p[1], cpg_neg(lim), lim);
@@ -321,7 +340,7 @@ static void lwr_rls_kernel(cpg_lwr *lwr, int k, cpg_scalar psi, cpg_scalar x0, c
     cpg_scalar px0 = cpg_add(cpg_mul(p[0], x0), cpg_mul(p[1], x1));
     cpg_scalar px1 = cpg_add(cpg_mul(p[1], x0), cpg_mul(p[2], x1));
     cpg_scalar xpx = cpg_add(lwr_mul_p(px0, x0), lwr_mul_p(px1, x1));
-    cpg_scalar den = cpg_add(lambda, cpg_mul(psi, xpx)); /* >= lambda > 0 */
+    cpg_scalar den = cpg_add(lambda, cpg_mul_unit(xpx, psi)); /* >= lambda > 0 */
     cpg_scalar e = cpg_sub(target, cpg_add(cpg_mul(w[0], x0), cpg_mul(w[1], x1)));
     cpg_scalar g = cpg_div(psi, den); /* gain: psi P_new x = g P x */
     const cpg_scalar gp0 = cpg_mul(g, px0), gp1 = cpg_mul(g, px1);
@@ -400,6 +419,7 @@ cpg_status cpg_lwr_basis_eval(const cpg_lwr *lwr, cpg_scalar phi, cpg_lwr_basis 
     basis->cphi = cphi;
     basis->sphi = sphi;
     basis->den = den;
+    basis->inv_den = lwr_inv_den(den);
     basis->n_win = n_win;
     basis->n_basis = lwr->n_basis;
     basis->h = lwr->def.h;
@@ -423,16 +443,14 @@ cpg_status cpg_lwr_predict_basis(const cpg_lwr *lwr, const cpg_lwr_basis *basis,
     const cpg_status s = cpg_check_abs(r, CPG_LWR_R_MAX);
     if (s != CPG_OK)
         return s;
-    const cpg_scalar cphi = basis->cphi, sphi = basis->sphi;
     int k = basis->k0;
-    cpg_scalar num = CPG_S(0.0);
+    cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0);
     for (int i = 0; i < basis->n_win; ++i, k = (k + 1 == lwr->n_basis) ? 0 : k + 1)
     {
-        cpg_scalar local = cpg_add(cpg_mul(lwr->w[2 * k], cphi), cpg_mul(lwr->w[2 * k + 1], sphi));
-        num = cpg_mac(basis->psi[i], local, num);
+        a0 = cpg_add(a0, cpg_mul_unit(lwr->w[2 * k], basis->psi[i]));
+        a1 = cpg_add(a1, cpg_mul_unit(lwr->w[2 * k + 1], basis->psi[i]));
     }
-    const cpg_scalar den = basis->den;
-    *f = (den > CPG_S(1e-4)) ? cpg_mul(r, cpg_div(num, den)) : CPG_S(0.0);
+    *f = lwr_f(a0, a1, basis->inv_den, basis->cphi, basis->sphi, r);
     return CPG_OK;
 }
 

@@ -164,6 +164,36 @@ static int test_scalar_fixed_arithmetic(void)
     }
     return 0;
 }
+
+/* The fast paths are the general operations bit for bit: cpg_mul_unit is
+ * cpg_mul for |u| <= 1 (and any a, rails included), cpg_recip is
+ * cpg_div(1, d) for every d. */
+static int test_scalar_fixed_fast_paths(void)
+{
+    uint32_t r = 777u;
+    const cpg_scalar edges[] = {0,          1,          -1,          CPG_SCALAR_MAX, CPG_SCALAR_MIN,
+                                0x7FFEFFFF, 0x7FFF0000, -0x7FFF0000, -0x7FFF0001,    65535,
+                                -65535,     65536,      -65536};
+    for (int i = 0; i < 200000; ++i)
+    {
+        r = r * 1664525u + 1013904223u;
+        cpg_scalar a = (int32_t)r >> (int)(r & 15u);
+        r = r * 1664525u + 1013904223u;
+        cpg_scalar u = (int32_t)(r % 131073u) - 65536; /* [-1, 1] */
+        if (i < 169)
+        {
+            a = edges[i % 13];
+            u = edges[i / 13] % 65537;
+        }
+        CPG_ENSURE(cpg_mul_unit(a, u) == cpg_mul(a, u));
+        r = r * 1664525u + 1013904223u;
+        const cpg_scalar d = i < 13 ? edges[i] : (int32_t)r >> (int)(r & 31u);
+        CPG_ENSURE(cpg_recip(d) == cpg_div(S(1.0), d));
+    }
+    for (cpg_scalar d = -70000; d <= 70000; ++d)
+        CPG_ENSURE(cpg_recip(d) == cpg_div(S(1.0), d));
+    return 0;
+}
 #endif
 
 int main(int argc, char **argv)
@@ -178,6 +208,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_scalar_sqrt_log_acos);
 #if defined(CPG_FIXED_POINT)
     CPG_RUN(test_scalar_fixed_arithmetic);
+    CPG_RUN(test_scalar_fixed_fast_paths);
 #endif
     return cpg_test_finish(cpg_failures);
 }

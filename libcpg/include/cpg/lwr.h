@@ -108,6 +108,7 @@ typedef struct cpg_lwr_basis
     cpg_scalar cphi;                    ///< cos of the wrapped phase [-].
     cpg_scalar sphi;                    ///< sin of the wrapped phase [-].
     cpg_scalar den;                     ///< Sum of the window's activations [-].
+    cpg_scalar inv_den;                 ///< 1 / den (0 if den <= 1e-4) [-].
     int k0;                             ///< First kernel of the window [-].
     int n_win;                          ///< Kernels in the window [-].
     int n_basis;                        ///< Kernel count it was computed for [-].

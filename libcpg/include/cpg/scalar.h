@@ -218,6 +218,40 @@ static inline cpg_scalar cpg_div(cpg_scalar a, cpg_scalar b)
 {
     return cpg_div_shift(a, b, CPG_FRAC_BITS);
 }
+/// 1 / d, the same value as cpg_div(CPG_S(1.0), d); for d >= 2 LSB from one
+/// 32-bit division (2^32 = q d + r from (2^32 - 1) / d), which a Cortex-M0
+/// does far faster than the 64-bit one.
+static inline cpg_scalar cpg_recip(cpg_scalar d)
+{
+    if (d < 2)
+        return cpg_div(CPG_ONE_RAW, d);
+    const uint32_t ud = (uint32_t)d;
+    uint32_t q = 0xFFFFFFFFu / ud;
+    uint32_t r = 0xFFFFFFFFu - q * ud + 1u; /* 2^32 = q d + r, r in [1, d] */
+    if (r == ud)
+    {
+        ++q;
+        r = 0u;
+    }
+    if (r >= ud - r) /* 2 r >= d: round half away from zero */
+        ++q;
+    return q > 0x7FFFFFFFu ? CPG_SCALAR_MAX : (cpg_scalar)q; /* q <= 2^31 */
+}
+/// a * u for |u| <= 1 (a kernel activation, a cosine): the value of
+/// cpg_mul(a, u), bit for bit, from two 32-bit products when |a| < 32767
+/// (Cortex-M0: a third of the general multiply); any other input takes cpg_mul.
+static inline cpg_scalar cpg_mul_unit(cpg_scalar a, cpg_scalar u)
+{
+    if (u < -CPG_ONE_RAW || u > CPG_ONE_RAW || a < -0x7FFF0000 || a > 0x7FFEFFFF)
+        return cpg_mul(a, u);
+    /* a = ah 2^16 + al, al in [0, 65535]: floor((a u + 2^15) / 2^16) =
+     * ah u + floor((al u + 2^15) / 2^16), the second term on magnitudes */
+    const int32_t ah = a >> 16;
+    const uint32_t al = (uint32_t)a & 0xFFFFu;
+    if (u >= 0)
+        return ah * u + (int32_t)((al * (uint32_t)u + 32768u) >> 16);
+    return ah * u - (int32_t)((al * (uint32_t)-u + 32767u) >> 16);
+}
 /// Nearest Q16.16 value of x, saturated; NaN gives 0. Integer-only (reads the
 /// IEEE-754 bits), so the fixed build needs no soft-float routines.
 CPG_API cpg_scalar cpg_fixed_from_float(float x);
@@ -311,6 +345,15 @@ static inline cpg_scalar cpg_mul(cpg_scalar a, cpg_scalar b)
 static inline cpg_scalar cpg_div(cpg_scalar a, cpg_scalar b)
 {
     return a / b;
+}
+static inline cpg_scalar cpg_recip(cpg_scalar d)
+{
+    return 1.0f / d;
+}
+/// a * u for |u| <= 1 (the fixed build has a fast path) [a].
+static inline cpg_scalar cpg_mul_unit(cpg_scalar a, cpg_scalar u)
+{
+    return a * u;
 }
 static inline cpg_scalar cpg_from_float(float x)
 {
