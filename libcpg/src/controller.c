@@ -65,6 +65,7 @@ cpg_controller_def cpg_controller_default_def(void)
     d.phase_error_max = CPG_S(0.5);
     d.q_limit = CPG_S(6.28318530717959);
     d.dt_max = CPG_S(0.02);
+    d.learn_every = 4; /* one joint's RLS update per tick (controller.h) */
     d.internal_cookie = CPG_COOKIE;
     return d;
 }
@@ -194,6 +195,8 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
         return CPG_ERR_ARG;
     if (d->lwr.learn && !CPG_ONLINE_LEARNING)
         return CPG_ERR_ARG;
+    if (d->learn_every != 1 && d->learn_every != 2 && d->learn_every != 4)
+        return CPG_ERR_ARG;
     return CPG_OK;
 }
 
@@ -257,6 +260,7 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     c.def.q_limit = def->q_limit;
     c.def.dt_max = def->dt_max;
     c.def.learn = def->lwr.learn;
+    c.def.learn_every = (uint8_t)def->learn_every;
     s = cpg_gait_init(&c.gait, &def->gait);
     for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
         s = cpg_pd_init(&c.pd[t], &def->pd[t]);
@@ -308,6 +312,7 @@ void cpg_controller_reset(cpg_controller *ctl)
 #endif
     ctl->started = false;
     ctl->lead_lifted = false;
+    ctl->learn_slot = 0;
     ctl->mode = ctl->def.startup_duration > CPG_S(0.0) ? CPG_MODE_STARTUP : CPG_MODE_WALK;
 }
 
@@ -434,7 +439,8 @@ static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors
     cpg_status s = cpg_dmp_teach(&teacher, signed_by(sign, in->q[j]), signed_by(sign, in->qd[j]),
                                  ctl->gait.omega_hat, ts.dt, &f_target);
     ctl->teach_z[j] = teacher.z;
-    if (s == CPG_OK)
+    /* round-robin (controller.h): this joint's slot of the learn_every ticks */
+    if (s == CPG_OK && j % ctl->def.learn_every == ctl->learn_slot)
         s = cpg_lwr_update_basis(&ctl->lwr[t], basis, ctl->gait.osc[j].r, f_target);
     return s;
 }
@@ -551,6 +557,8 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *in, cp
 #else
     ctl->time = cpg_add(ctl->time, ts.dt);
 #endif
+    ctl->learn_slot =
+        (uint8_t)(ctl->learn_slot + 1u == ctl->def.learn_every ? 0u : ctl->learn_slot + 1u);
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
         out->phi[j] = ctl->gait.osc[j].phi;
     out->omega_hat = ctl->gait.omega_hat;

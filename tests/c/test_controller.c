@@ -922,51 +922,158 @@ static int test_controller_run_batch(void)
     return 0;
 }
 
+/* Sensors of a robot moving along the pattern, phase-locked to the controller. */
+static void pattern_sensors(const cpg_controller *ctl, const cpg_controller_def *d, long i,
+                            cpg_sensors *in)
+{
+    contacts(i, in->contact);
+    const double w = D(ctl->gait.omega_hat), r0 = D(d->gait.r0);
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        const int t = type_of(j);
+        const double sign = D(d->sign[t]), phi = D(ctl->gait.osc[j].phi);
+        const double y_m = D(d->dmp[t].y_m);
+        const double h = 1e-4;
+        const double v = cpg_demo_value(t, phi) - cpg_demo_mean(t);
+        const double dv = (cpg_demo_value(t, phi + h) - cpg_demo_value(t, phi - h)) / (2 * h);
+        in->q[j] = S(sign * (y_m + r0 * v));
+        in->qd[j] = S(sign * r0 * dv * w);
+    }
+}
+
 /* On-line learning (kinesthetic teaching): from zero weights, with the joints
  * measured moving along the pattern (phase-locked to the controller), the
  * DMPs learn to produce it: after 20 periods q_des follows the measured
  * motion to within 0.01 rad at every tick (docs/paper.md 2 #6 takes rms < 0.01 rad
- * as the pass mark for "nearly coincide"; this checks the maximum). */
+ * as the pass mark for "nearly coincide"; this checks the maximum). For every
+ * schedule (learn_every 1: each joint each tick; 2; 4: one joint per tick,
+ * the default), with the deviation of each period printed (convergence). */
 static int test_controller_online_learning(void)
+{
+    double last[5] = {0.0};
+    for (int every = 1; every <= 4; every *= 2)
+    {
+        cpg_controller_def d = walk_def(true);
+        d.weights[0] = d.weights[1] = NULL;
+        d.learn_every = every;
+        cpg_controller ctl;
+        CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+        cpg_sensors in;
+        memset(&in, 0, sizeof in);
+        cpg_output out;
+        double max_dev = 0.0, first_dev = 0.0, period_dev = 0.0;
+        const long n = 40L * T_TICKS; /* 20 periods */
+        printf("     learn_every %d: max |q_des - q| per period [rad]:", every);
+        for (long i = 0; i < n; ++i)
+        {
+            pattern_sensors(&ctl, &d, i, &in);
+            CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+            double dev = 0.0;
+            for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+                dev = fmax(dev, fabs(D(out.q_des[j]) - D(in.q[j])));
+            period_dev = fmax(period_dev, dev);
+            if ((i + 1) % (2 * T_TICKS) == 0)
+            {
+                printf(" %.3g", period_dev);
+                period_dev = 0.0;
+            }
+            if (i < 2 * T_TICKS)
+                first_dev = fmax(first_dev, dev);
+            if (i >= n - 2 * T_TICKS)
+                max_dev = fmax(max_dev, dev);
+        }
+        printf("\n");
+        CPG_ENSURE(first_dev > 0.1);
+        CPG_ENSURE(max_dev < 0.01);
+        CPG_ENSURE(ctl.lwr[0].n_updates > 0 && ctl.lwr[1].n_updates > 0);
+        last[every] = max_dev;
+    }
+    /* spreading the updates over ticks costs little accuracy: within 2x of
+     * the every-tick update, and below the 0.01 rad mark (above) */
+    CPG_ENSURE(last[4] < 2.0 * last[1] && last[2] < 2.0 * last[1]);
+    return 0;
+}
+
+/* The round-robin schedule stays RLS: the controller's learned weights are
+ * the batch least-squares solution (cpg_lwr_fit_batch, lambda = 1, from
+ * P = p0 I and w = 0) over exactly the samples the schedule used. The test
+ * recomputes each sample from the public state: the joint's phase and
+ * amplitude after the tick and the teaching target of cpg_dmp_teach from the
+ * joint's teaching state z before it. */
+#define RR_TICKS (4L * T_TICKS)
+static cpg_scalar rr_phi[CPG_TYPE_COUNT][2 * RR_TICKS], rr_r[CPG_TYPE_COUNT][2 * RR_TICKS],
+    rr_t[CPG_TYPE_COUNT][2 * RR_TICKS];
+/* relative to the largest weight: test_lwr's RLS-against-batch bounds (1e-2 rad
+ * in Q16.16, 1e-4 in float, for weights ~1), as the rounding of each update
+ * scales with the error it corrects (knee weights reach 7 rad here) */
+#if defined(CPG_FIXED_POINT)
+#define TOL_W_RR 1e-2
+#else
+#define TOL_W_RR 1e-4
+#endif
+static int round_robin_is_rls(int every, double max_dw_out[CPG_TYPE_COUNT])
 {
     cpg_controller_def d = walk_def(true);
     d.weights[0] = d.weights[1] = NULL;
+    d.learn_every = every;
     cpg_controller ctl;
     CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
     cpg_sensors in;
     memset(&in, 0, sizeof in);
     cpg_output out;
-    const double r0 = D(d.gait.r0);
-    double max_dev = 0.0, first_dev = 0.0;
-    const long n = 40L * T_TICKS; /* 20 periods */
-    for (long i = 0; i < n; ++i)
+    long n_s[CPG_TYPE_COUNT] = {0, 0};
+    for (long i = 0; i < RR_TICKS; ++i)
     {
-        contacts(i, in.contact);
-        const double w = D(ctl.gait.omega_hat);
+        pattern_sensors(&ctl, &d, i, &in);
+        cpg_scalar z_before[CPG_JOINT_COUNT];
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+            z_before[j] = ctl.teach_z[j];
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
         for (int j = 0; j < CPG_JOINT_COUNT; ++j)
         {
+            if (j % every != (int)(i % every))
+                continue; /* not this joint's slot */
             const int t = type_of(j);
-            const double sign = D(d.sign[t]), phi = D(ctl.gait.osc[j].phi);
-            const double y_m = D(d.dmp[t].y_m);
-            const double h = 1e-4;
-            const double v = cpg_demo_value(t, phi) - cpg_demo_mean(t);
-            const double dv = (cpg_demo_value(t, phi + h) - cpg_demo_value(t, phi - h)) / (2 * h);
-            in.q[j] = S(sign * (y_m + r0 * v));
-            in.qd[j] = S(sign * r0 * dv * w);
+            cpg_dmp teacher = ctl.dmp[j];
+            teacher.z = z_before[j];
+            cpg_scalar f;
+            CPG_ENSURE_OK(cpg_dmp_teach(&teacher, cpg_mul(d.sign[t], in.q[j]),
+                                        cpg_mul(d.sign[t], in.qd[j]), out.omega_hat, S(DT), &f));
+            CPG_ENSURE(teacher.z == ctl.teach_z[j]); /* the controller's own teaching step */
+            rr_phi[t][n_s[t]] = out.phi[j];
+            rr_r[t][n_s[t]] = ctl.gait.osc[j].r;
+            rr_t[t][n_s[t]] = f;
+            ++n_s[t];
         }
-        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
-        double dev = 0.0;
-        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
-            dev = fmax(dev, fabs(D(out.q_des[j]) - D(in.q[j])));
-        if (i < 2 * T_TICKS)
-            first_dev = fmax(first_dev, dev);
-        if (i >= n - 2 * T_TICKS)
-            max_dev = fmax(max_dev, dev);
     }
-    printf("     max |q_des - q|: first period %.3g, last period %.3g rad\n", first_dev, max_dev);
-    CPG_ENSURE(first_dev > 0.1);
-    CPG_ENSURE(max_dev < 0.01);
-    CPG_ENSURE(ctl.lwr[0].n_updates > 0 && ctl.lwr[1].n_updates > 0);
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        cpg_lwr batch;
+        cpg_lwr_def ld = d.lwr;
+        CPG_ENSURE_OK(cpg_lwr_init(&batch, &ld, lwr_storage, CPG_LWR_STORAGE_LEN(NB, 1)));
+        CPG_ENSURE_OK(cpg_lwr_fit_batch(&batch, rr_phi[t], rr_r[t], rr_t[t], (size_t)n_s[t]));
+        double max_dw = 0.0, max_w = 0.0;
+        for (int i = 0; i < 2 * NB; ++i)
+        {
+            max_dw = fmax(max_dw, fabs(D(ctl.lwr[t].w[i]) - D(batch.w[i])));
+            max_w = fmax(max_w, fabs(D(batch.w[i])));
+        }
+        printf("     learn_every %d, type %d: %ld samples, max |w_rls - w_batch| = %.3g rad "
+               "(max |w| %.3g)\n",
+               every, t, n_s[t], max_dw, max_w);
+        CPG_ENSURE(n_s[t] == 2 * RR_TICKS / every && max_w > 0.1);
+        CPG_ENSURE_NEAR(max_dw, 0.0, TOL_W_RR * max_w);
+        max_dw_out[t] = max_dw;
+    }
+    return 0;
+}
+
+static int test_controller_round_robin_is_rls(void)
+{
+    double dw[3][CPG_TYPE_COUNT];
+    if (round_robin_is_rls(4, dw[2]) || round_robin_is_rls(2, dw[1]) ||
+        round_robin_is_rls(1, dw[0]))
+        return 1;
     return 0;
 }
 
@@ -1110,6 +1217,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_phase_coupling);
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_online_learning);
+    CPG_RUN(test_controller_round_robin_is_rls);
     CPG_RUN(test_controller_determinism);
     return cpg_test_finish(cpg_failures);
 }

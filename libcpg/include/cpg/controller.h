@@ -32,8 +32,15 @@
 /// reset (18) and the frequency update (19, 20) are unchanged.
 ///
 /// On-line learning (learn = true): each tick also treats the measured joint
-/// motion as a demonstration (kinesthetic teaching) and runs one RLS update of
-/// the joint type's regressor per joint.
+/// motion as a demonstration (kinesthetic teaching: the teaching state z of
+/// every joint advances every tick) and runs RLS updates of the joint type's
+/// regressor, spread over ticks round-robin: with learn_every = m, joint j
+/// updates on the ticks n (counted since init or reset) with n mod m = j mod m,
+/// so each tick runs the updates of 4/m joints and each regressor still gets
+/// one sample every m/2 ticks (m = 4: one joint per tick, the hip and the knee
+/// regressors alternately). It stays RLS: the weights are those of the batch
+/// solution over the samples used (tests/c/test_controller.c checks it,
+/// and the learning error against m = 1).
 ///
 /// | parameter        | default          | range (both builds) | unit  |
 /// |------------------|------------------|---------------------|-------|
@@ -52,6 +59,7 @@
 /// | phase_error_max  | 0.5              | [1e-3, pi]          | rad   |
 /// | q_limit          | 2 pi             | [1e-3, 1000]        | rad   |
 /// | dt_max           | 0.02             | [CPG_DT_MIN, CPG_DT_MAX] | s |
+/// | learn_every      | 4                | 1, 2 or 4           | ticks |
 /// Outside: CPG_ERR_ARG (non-finite: CPG_ERR_NUMERIC), in both builds; every
 /// bound is a value Q16.16 holds, so the builds accept the same defs (the
 /// rounding of a value to Q16.16 can decide within 1/2 LSB, 7.6e-6, of a bound).
@@ -141,7 +149,8 @@ typedef struct cpg_controller_def
     cpg_scalar phase_error_max; ///< Clamp of the robot-phase error, in (0, pi] [rad].
     cpg_scalar q_limit;         ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
     cpg_scalar dt_max;          ///< Largest accepted dt, > 0 [s].
-    uint32_t internal_cookie;   ///< Set by cpg_controller_default_def(); do not touch.
+    int learn_every; ///< On-line learning: ticks between two updates of one joint, 1, 2 or 4 [-].
+    uint32_t internal_cookie; ///< Set by cpg_controller_default_def(); do not touch.
 } cpg_controller_def;
 
 /// The part of the def the controller keeps after init (the gait, lwr and pd
@@ -159,6 +168,7 @@ typedef struct cpg_controller_kept
     cpg_scalar q_limit;              ///< [rad]
     cpg_scalar dt_max;               ///< [s]
     bool learn;                      ///< On-line learning.
+    uint8_t learn_every;             ///< Ticks between two updates of one joint [-].
 } cpg_controller_kept;
 
 /// The controller. Read the documented fields only.
@@ -177,6 +187,7 @@ typedef struct cpg_controller
     uint32_t time_sub; ///< time below one LSB [2^-28 s].
 #endif
     int mode;                ///< cpg_mode.
+    uint8_t learn_slot;      ///< Ticks since init or reset, modulo learn_every [-].
     bool started;            ///< First tick seen.
     bool lead_lifted;        ///< Start-up: leading foot has left the ground.
     cpg_controller_kept def; ///< What init keeps of the def.
