@@ -98,12 +98,17 @@ cpg_status cpg_dmp_teach(cpg_dmp *dmp, cpg_scalar y_demo, cpg_scalar ydot_demo, 
                          cpg_scalar dt, cpg_scalar *f_target)
 {
     CPG_CHECK(dmp != NULL && f_target != NULL, CPG_ERR_ARG);
-    const cpg_scalar demo[2] = {y_demo, ydot_demo};
-    cpg_status s = cpg_check_values(demo, 2);
-    s = cpg_status_worst(s, cpg_check_range(omega, CPG_OSC_OMEGA_MIN, CPG_OSC_OMEGA_MAX));
-    s = cpg_status_worst(s, cpg_check_range(dt, CPG_DT_MIN, CPG_DT_MAX));
-    if (s != CPG_OK)
-        return s;
+    /* one compare per input (a NaN fails it; the controller teaches every
+     * tick); the status only if one fails */
+    if (!(cpg_abs(y_demo) <= CPG_VALUE_MAX && cpg_abs(ydot_demo) <= CPG_VALUE_MAX &&
+          omega >= CPG_OSC_OMEGA_MIN && omega <= CPG_OSC_OMEGA_MAX && dt >= CPG_DT_MIN &&
+          dt <= CPG_DT_MAX))
+    {
+        const cpg_scalar demo[2] = {y_demo, ydot_demo};
+        cpg_status s = cpg_check_values(demo, 2);
+        s = cpg_status_worst(s, cpg_check_range(omega, CPG_OSC_OMEGA_MIN, CPG_OSC_OMEGA_MAX));
+        return cpg_status_worst(s, cpg_check_range(dt, CPG_DT_MIN, CPG_DT_MAX));
+    }
     const cpg_scalar tau_ydot = cpg_div(ydot_demo, omega);
     cpg_scalar f;
     if (dmp->def.target == CPG_DMP_TARGET_EXACT)

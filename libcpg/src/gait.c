@@ -212,9 +212,10 @@ cpg_status cpg_gait_shift_phase(cpg_gait *gait, cpg_scalar shift)
     const cpg_status s = cpg_check_range(shift, cpg_neg(CPG_PI), CPG_PI);
     if (s != CPG_OK)
         return s;
-    /* a phase in [0, 2pi) plus |shift| <= pi is in range: cannot fail */
+    /* a phase in [0, 2pi) plus |shift| <= pi needs no range check: wrapped
+     * as cpg_osc_reset_phase does */
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
-        (void)cpg_osc_reset_phase(&gait->osc[j], cpg_add(gait->osc[j].phi, shift));
+        gait->osc[j].phi = cpg_wrap_2pi(cpg_add(gait->osc[j].phi, shift));
     return CPG_OK;
 }
 
