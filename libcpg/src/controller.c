@@ -107,27 +107,30 @@ static cpg_status controller_dmp_step(cpg_dmp *dmp, const cpg_lwr *lwr, const cp
                                       cpg_scalar dt)
 {
     cpg_lwr_basis basis;
-    cpg_scalar f = CPG_S(0.0);
-    (void)cpg_lwr_basis_eval(lwr, osc->phi, &basis);
-    (void)cpg_lwr_predict_basis(lwr, &basis, osc->r, &f);
+    cpg_scalar f = CPG_S(0.0); /* also the forcing term of zero weights (a view without w) */
+    if (lwr->w != NULL)
+    {
+        (void)cpg_lwr_basis_eval(lwr, osc->phi, &basis);
+        (void)cpg_lwr_predict_basis(lwr, &basis, osc->r, &f);
+    }
     return cpg_dmp_step_f(dmp, osc, f, dt);
 }
 
 /* Run the DMP of one joint type over whole periods on a fixed phase grid and
  * record (y, z) at phase 0 and pi. The limit cycle does not depend on omega.
  * Results go to cy/cz only on success. */
-static cpg_status controller_find_cycle(const cpg_controller *ctl, int type, const cpg_lwr *lwr,
-                                        cpg_scalar cy[2], cpg_scalar cz[2])
+static cpg_status controller_find_cycle(cpg_scalar r0, const cpg_dmp_def *dmp_def,
+                                        const cpg_lwr *lwr, cpg_scalar cy[2], cpg_scalar cz[2])
 {
     cpg_dmp dmp;
     cpg_osc osc;
     cpg_osc_def od = cpg_osc_default_def();
     od.omega = CPG_S(1.0);
-    od.r0 = ctl->gait.def.r0;
-    od.r_init = ctl->gait.def.r0;
+    od.r0 = r0;
+    od.r_init = r0;
     /* both defs were validated by the gait and DMP inits */
     (void)cpg_osc_init(&osc, &od);
-    cpg_dmp_def dd = ctl->def.dmp[type];
+    cpg_dmp_def dd = *dmp_def;
     dd.y0 = dd.y_m;
     (void)cpg_dmp_init(&dmp, &dd, lwr);
     cpg_status s = CPG_OK;
@@ -200,28 +203,47 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
     return CPG_OK;
 }
 
-/* The regressor pre-run of init: kernels of def->lwr in caller scratch (so
- * the caller's storage is not touched before everything is validated), the
- * weights of each type, the window check and the limit cycle of each type. */
-static cpg_status controller_probe(cpg_controller *c, const cpg_controller_def *def)
+/* The regressor pre-run of init, on views without storage (kernels computed
+ * on the fly, the def's weights read in place once validated), so that
+ * nothing is written before everything is validated and no scratch is needed:
+ * the window check and the limit cycle of each type. */
+static cpg_status controller_probe(const cpg_controller_def *def, cpg_scalar cy[2][2],
+                                   cpg_scalar cz[2][2])
 {
-    cpg_scalar scratch[CPG_LWR_STORAGE_LEN(CPG_LWR_MAX_BASIS, false)];
-    cpg_lwr probe;
-    cpg_lwr_def ld = def->lwr;
-    ld.learn = false;
-    cpg_status s = cpg_lwr_init(&probe, &ld, scratch, sizeof scratch / sizeof scratch[0]);
+    cpg_lwr view;
+    cpg_status s = cpg_lwr_init_view(&view, &def->lwr, NULL);
     /* the tick evaluates kernels through cpg_lwr_basis only */
-    if (s == CPG_OK && 2 * probe.n_half + 1 > CPG_LWR_MAX_WINDOW)
+    if (s == CPG_OK && 2 * view.n_half + 1 > CPG_LWR_MAX_WINDOW)
         s = CPG_ERR_ARG;
-    const size_t n_w = 2u * (size_t)def->lwr.n_basis;
     for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
     {
         if (def->weights[t] != NULL)
-            s = cpg_lwr_set_weights(&probe, def->weights[t], n_w);
-        else
-            cpg_lwr_reset(&probe);
+            s = cpg_check_values(def->weights[t], 2 * def->lwr.n_basis);
         if (s == CPG_OK)
-            s = controller_find_cycle(c, t, &probe, c->cycle_y[t], c->cycle_z[t]);
+            s = cpg_lwr_init_view(&view, &def->lwr, def->weights[t]);
+        if (s == CPG_OK)
+            s = controller_find_cycle(def->gait.r0, &def->dmp[t], &view, cy[t], cz[t]);
+    }
+    return s;
+}
+
+/* The module defs, through their inits on locals (which are then dropped). */
+static cpg_status controller_check_modules(const cpg_controller_def *def, const cpg_lwr *any)
+{
+    cpg_status s;
+    {
+        cpg_gait g;
+        s = cpg_gait_init(&g, &def->gait);
+    }
+    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
+    {
+        cpg_pd pd;
+        s = cpg_pd_init(&pd, &def->pd[t]);
+    }
+    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
+    {
+        cpg_dmp probe;
+        s = cpg_dmp_init(&probe, &def->dmp[t], any);
     }
     return s;
 }
@@ -241,48 +263,48 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     if (storage_len < per + per_shared)
         return CPG_ERR_STORAGE;
 
-    /* Validate everything into a local copy first (the regressors on scratch
-     * kernels): a failing init leaves *ctl and the storage byte for byte as
-     * they were. Only then carve the storage, which cannot fail any more. */
-    cpg_controller c;
-    memset(&c, 0, sizeof c);
-    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
-    {
-        c.def.dmp[t] = def->dmp[t];
-        c.def.sign[t] = def->sign[t];
-    }
-    c.def.startup_duration = def->startup_duration;
-    c.def.startup_knee_lift = def->startup_knee_lift;
-    c.def.startup_timeout = def->startup_timeout;
-    c.def.startup_leg = def->startup_leg;
-    c.def.phase_coupling = def->phase_coupling;
-    c.def.phase_error_max = def->phase_error_max;
-    c.def.q_limit = def->q_limit;
-    c.def.dt_max = def->dt_max;
-    c.def.learn = def->lwr.learn;
-    c.def.learn_every = (uint8_t)def->learn_every;
-    s = cpg_gait_init(&c.gait, &def->gait);
-    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
-        s = cpg_pd_init(&c.pd[t], &def->pd[t]);
-    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
-    {
-        cpg_dmp probe; /* validates the DMP def */
-        s = cpg_dmp_init(&probe, &def->dmp[t], &c.lwr[t]);
-    }
+    /* Validate everything first, into locals (the regressors as views of the
+     * def's weights): a failing init leaves *ctl and the storage byte for
+     * byte as they were. Only then write both, which cannot fail any more. */
+    cpg_scalar cy[CPG_TYPE_COUNT][2], cz[CPG_TYPE_COUNT][2];
+    s = controller_check_modules(def, &ctl->lwr[0]);
     if (s == CPG_OK)
-        s = controller_probe(&c, def);
+        s = controller_probe(def, cy, cz);
     if (s != CPG_OK)
         return s;
-    /* the knee regressor reuses the hip's centre tables (same kernels); the
-     * probe ran the same def, weights and lengths, so these cannot fail */
+    memset(ctl, 0, sizeof *ctl);
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        ctl->def.dmp[t] = def->dmp[t];
+        ctl->def.sign[t] = def->sign[t];
+        for (int i = 0; i < 2; ++i)
+        {
+            ctl->cycle_y[t][i] = cy[t][i];
+            ctl->cycle_z[t][i] = cz[t][i];
+        }
+    }
+    ctl->def.startup_duration = def->startup_duration;
+    ctl->def.startup_knee_lift = def->startup_knee_lift;
+    ctl->def.startup_timeout = def->startup_timeout;
+    ctl->def.startup_leg = def->startup_leg;
+    ctl->def.phase_coupling = def->phase_coupling;
+    ctl->def.phase_error_max = def->phase_error_max;
+    ctl->def.q_limit = def->q_limit;
+    ctl->def.dt_max = def->dt_max;
+    ctl->def.learn = def->lwr.learn;
+    ctl->def.learn_every = (uint8_t)def->learn_every;
+    /* validated above: these cannot fail */
+    (void)cpg_gait_init(&ctl->gait, &def->gait);
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+        (void)cpg_pd_init(&ctl->pd[t], &def->pd[t]);
+    /* the knee regressor reuses the hip's centre tables (same kernels) */
     const size_t n_w = 2u * (size_t)def->lwr.n_basis;
-    (void)cpg_lwr_init(&c.lwr[CPG_TYPE_HIP], &def->lwr, storage, per);
-    (void)cpg_lwr_init_shared(&c.lwr[CPG_TYPE_KNEE], &def->lwr, storage + per, per_shared,
-                              &c.lwr[CPG_TYPE_HIP]);
+    (void)cpg_lwr_init(&ctl->lwr[CPG_TYPE_HIP], &def->lwr, storage, per);
+    (void)cpg_lwr_init_shared(&ctl->lwr[CPG_TYPE_KNEE], &def->lwr, storage + per, per_shared,
+                              &ctl->lwr[CPG_TYPE_HIP]);
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
         if (def->weights[t] != NULL)
-            (void)cpg_lwr_set_weights(&c.lwr[t], def->weights[t], n_w);
-    *ctl = c;
+            (void)cpg_lwr_set_weights(&ctl->lwr[t], def->weights[t], n_w);
     cpg_controller_reset(ctl);
     return CPG_OK;
 }
@@ -595,7 +617,7 @@ cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_s
     cpg_lwr view = ctl->lwr[type];
     view.w = (cpg_scalar *)(uintptr_t)w;
     cpg_scalar cy[2], cz[2];
-    cpg_status s = controller_find_cycle(ctl, type, &view, cy, cz);
+    cpg_status s = controller_find_cycle(ctl->gait.def.r0, &ctl->def.dmp[type], &view, cy, cz);
     if (s == CPG_OK)
         s = cpg_lwr_set_weights(&ctl->lwr[type], w, n);
     if (s == CPG_OK)

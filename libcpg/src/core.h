@@ -46,4 +46,14 @@ static inline cpg_status cpg_tstep_check(cpg_tstep t)
     return cpg_isfinite(t.dt) ? CPG_ERR_ARG : CPG_ERR_NUMERIC;
 }
 
+/* cpg_lwr forward declarations for the view below (lwr.h) */
+struct cpg_lwr;
+struct cpg_lwr_def;
+/// A regressor without storage, for evaluation only (the controller's init
+/// probe): kernels computed on the fly, bit for bit the table values; weights
+/// w (2 N, validated by the caller, read only; NULL = all zero); no P. Checks
+/// the def as cpg_lwr_init does.
+cpg_status cpg_lwr_init_view(struct cpg_lwr *lwr, const struct cpg_lwr_def *def,
+                             const cpg_scalar *w);
+
 #endif /* CPG_CORE_H */

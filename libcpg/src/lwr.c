@@ -160,6 +160,23 @@ static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scal
     return CPG_OK;
 }
 
+cpg_status cpg_lwr_init_view(cpg_lwr *lwr, const cpg_lwr_def *def, const cpg_scalar *w)
+{
+    CPG_CHECK(lwr != NULL && def != NULL, CPG_ERR_ARG);
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    const cpg_status st = lwr_check_def(def);
+    if (st != CPG_OK)
+        return st;
+    memset(lwr, 0, sizeof *lwr);
+    lwr->def = *def;
+    lwr->def.learn = false;
+    lwr->n_basis = def->n_basis;
+    lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(def->n_basis));
+    lwr->n_half = lwr_window_half(def, lwr->dc);
+    lwr->w = (cpg_scalar *)(uintptr_t)w; /* read only: the view is used through const */
+    return CPG_OK;
+}
+
 cpg_status cpg_lwr_init(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scalar *storage,
                         size_t storage_len)
 {
@@ -199,9 +216,20 @@ static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scala
 {
     if (lwr->def.kernel == CPG_KERNEL_VON_MISES)
     {
-        /* cos(phi - c) = cos phi cos c + sin phi sin c: no trig per kernel */
-        const cpg_scalar cd =
-            cpg_add(cpg_mul_unit(lwr->cos_c[k], cphi), cpg_mul_unit(lwr->sin_c[k], sphi));
+        /* cos(phi - c) = cos phi cos c + sin phi sin c: no trig per kernel (a
+         * view without tables, cpg_lwr_init_view, computes cos c, sin c as
+         * the tables hold them) */
+        cpg_scalar cc, sc;
+        if (lwr->cos_c != NULL)
+        {
+            cc = lwr->cos_c[k];
+            sc = lwr->sin_c[k];
+        }
+        else
+        {
+            cpg_sincos(cpg_mul(cpg_from_int(k), lwr->dc), &sc, &cc);
+        }
+        const cpg_scalar cd = cpg_add(cpg_mul_unit(cc, cphi), cpg_mul_unit(sc, sphi));
         return cpg_exp(cpg_mul(lwr->def.h, cpg_sub(cd, CPG_S(1.0))));
     }
     cpg_scalar d = cpg_sub(phi_w, cpg_mul(cpg_from_int(k), lwr->dc));

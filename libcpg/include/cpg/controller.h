@@ -68,7 +68,7 @@
 /// their joint; a violation found by the last guard of the tick is a safe
 /// stop (CPG_ERR_NUMERIC, CPG_MODE_FAULT, zero torques). Every failing call
 /// leaves the controller and its storage byte for byte unchanged (init
-/// validates everything, the regressors on scratch kernels, before it writes).
+/// validates everything, the regressors as views of the def, before it writes).
 ///
 /// Time base: cpg_controller_tick_us takes the tick period in integer
 /// microseconds, exact in both builds (the Q16.16 dt of 1 ms is 66 LSB =
@@ -198,9 +198,10 @@ CPG_API size_t cpg_controller_storage_len(int n_basis, bool learn);
 /// Defaults per the table above (Table II of the paper; weights NULL).
 CPG_API cpg_controller_def cpg_controller_default_def(void);
 /// Initialise: validates the def, places every DMP on its limit cycle (a
-/// bounded pre-run of 3 periods at 1000 steps each, on kernels in a stack
-/// scratch of CPG_LWR_STORAGE_LEN(CPG_LWR_MAX_BASIS, false) scalars, 4 KB),
-/// and only then carves storage and copies the weights.
+/// bounded pre-run of 3 periods at 1000 steps each, on a regressor view that
+/// reads the def's weights in place and computes the kernel centres on the
+/// fly: no scratch, well under 1 KB of stack), and only then writes ctl,
+/// carves storage and copies the weights.
 /// The kernels are evaluated once per leg through cpg_lwr_basis, so the kernel
 /// window 2 n_half + 1 must not exceed CPG_LWR_MAX_WINDOW (41; the default
 /// h = 2.5 N gives at most 13 for any N, h = 5.6 N at most 9).
