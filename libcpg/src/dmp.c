@@ -141,7 +141,7 @@ cpg_status cpg_dmp_teach_run(cpg_dmp *dmp, const cpg_scalar *y_demo, const cpg_s
     const cpg_dmp before = *dmp; /* restored if a step fails part-way */
     for (size_t i = 0; i < n; ++i)
     {
-        cpg_scalar f;
+        cpg_scalar f = CPG_S(0.0);
         const cpg_status s = cpg_dmp_teach(dmp, y_demo[i], ydot_demo[i], omega, dt, &f);
         if (s != CPG_OK)
         {
