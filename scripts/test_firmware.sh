@@ -8,9 +8,9 @@
 #  2. runs the replay images (N = 25, runtime and on-line learning) under
 #     qemu-system-arm and compares their torques with the same firmware loop
 #     built for the host (FW_HOST): Q16.16 bit for bit; float within 1e-4 N m
-#     (newlib's and glibc's sinf/cosf/expf differ by an ulp or so, which the
-#     DMP integration carries forward: 1e-4 N m is 3e-5 of the 3 N m torque
-#     limit and 1e-5 rad of tracking error at kp = 8 N m/rad);
+#     (3e-5 of the 3 N m torque limit and 1e-5 rad of tracking error at
+#     kp = 8 N m/rad; sin/cos/exp are libcpg's own, so only compiler choices
+#     such as newlib's vs glibc's sqrtf call remain);
 #  3. nm: the cross-built libcpg.a of both images imports no allocation,
 #     stdio, exit or assert; the Q16.16 one no libm and no soft-float routine;
 #  4. a header/library scalar mismatch fails to link;
@@ -73,7 +73,9 @@ echo "== firmware: compare.py refuses NaN, inf, missing/extra lines, empty logs;
 
 echo "== firmware: flash budget of libcpg in the learning-capable images (recorded with headroom;"
 echo "   the M4F runtime image is gated with the other figures below)"
-for t in m4:9216 m0:36864; do
+# (m4 9,216 -> 10,300 B when sin/cos/exp moved into libcpg, image 3.8 KB smaller; m0 36,864 ->
+# 39,600 B for the inline Cortex-M0 fast paths cpg_mul_unit and cpg_recip, 2.3 KB)
+for t in m4:10300 m0:39600; do
   IFS=: read -r core budget <<<"$t"
   fl=$("$PY" firmware_stub/tools/mapsize.py $B/$core/firmware_stub/cpg_fw.map | awk '{print $12}')
   if [ "$fl" -le "$budget" ]; then echo "$core: libcpg flash $fl B <= budget $budget B"
@@ -81,10 +83,9 @@ for t in m4:9216 m0:36864; do
 done
 
 echo "== firmware: QEMU replays against the host build"
-# float: within 1e-4 N m where the host and newlib libm differences stay that small; with
-# learning and the phase coupling together they grow to about 3e-4 N m (the coupling divides
-# by the pattern's slope), so that replay is compared in Q16.16 only (bit for bit) and its
-# float difference printed; the float learning replay is compared with the paper's k_c = 0
+# float: within 1e-4 N m, every replay (learning and the phase coupling included): sin, cos
+# and exp are libcpg's own (scalar.h), so host and target no longer differ by the ulp of
+# two libms that the learning and the coupling used to amplify to 3e-4 N m
 for cfg in cpg_fw:l0 cpg_fw_n25_learn:l1 cpg_fw_n25_learn_paper:l1p; do
   IFS=: read -r img tag <<<"$cfg"
   timeout 600 qemu-system-arm -M microbit "${QEMU_FLAGS[@]}" -kernel $B/m0/firmware_stub/$img.elf \
@@ -96,12 +97,7 @@ for cfg in cpg_fw:l0 cpg_fw_n25_learn:l1 cpg_fw_n25_learn_paper:l1p; do
   echo -n "M0 Q16.16 $img vs host Q16.16: "
   "$PY" firmware_stub/tools/compare.py exact $B/m0/$img.log $B/host-q16/replay_$tag.log || fail=1
   echo -n "M4F float $img vs host float: "
-  if [ $tag = l1 ]; then
-    echo -n "(recorded, not gated) "
-    "$PY" firmware_stub/tools/compare.py float $B/m4/$img.log $B/host-float/replay_$tag.log 1e-4 || true
-  else
-    "$PY" firmware_stub/tools/compare.py float $B/m4/$img.log $B/host-float/replay_$tag.log 1e-4 || fail=1
-  fi
+  "$PY" firmware_stub/tools/compare.py float $B/m4/$img.log $B/host-float/replay_$tag.log 1e-4 || fail=1
 done
 
 timeout 600 qemu-system-arm -M mps2-an386 "${QEMU_FLAGS[@]}" -kernel $B/m4-runtime/firmware_stub/cpg_fw.elf \

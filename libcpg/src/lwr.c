@@ -134,15 +134,14 @@ static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scal
     if (storage_len < need)
         return CPG_ERR_STORAGE;
 
-    lwr->def = *def;
-    lwr->n_basis = n;
-    lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(n));
-    lwr->n_half = lwr_window_half(def, lwr->dc);
-    lwr->w = storage;
+    cpg_scalar *const cos_c = centres != NULL ? centres->cos_c : NULL;
+    cpg_scalar *const sin_c = centres != NULL ? centres->sin_c : NULL;
+    (void)cpg_lwr_init_view(lwr, def, storage); /* the fields of every regressor (one copy) */
+    lwr->def.learn = def->learn;
     if (centres != NULL)
     {
-        lwr->cos_c = centres->cos_c; /* c_k = 2 pi k / N depends on N only */
-        lwr->sin_c = centres->sin_c;
+        lwr->cos_c = cos_c; /* c_k = 2 pi k / N depends on N only */
+        lwr->sin_c = sin_c;
         lwr->P = def->learn ? storage + 2 * n : NULL;
     }
     else
