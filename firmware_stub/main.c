@@ -14,10 +14,10 @@
  * instructions, not cycles (QEMU does not model pipeline timing or wait states).
  *
  * Build options (CMake sets them): FW_N_BASIS (25), FW_LEARN (0: runtime only,
- * 1: on-line RLS learning every tick), FW_PHASE_COUPLING (k_c of the phase coupling
- * [1/s]; default 8, the sim's walking defaults; 0: off, the paper's reset-only network),
- * FW_SYSCLK_HZ (SysTick clock of the board).
- * With FW_HOST the same loop runs on the host without SysTick, for comparisons. */
+ * 1: on-line RLS learning, the controller default learn_every 4: one joint per tick),
+ * FW_PHASE_COUPLING (k_c of the phase coupling [1/s]; default 8, the sim's walking defaults; 0:
+ * off, the paper's reset-only network), FW_SYSCLK_HZ (SysTick clock of the board). With FW_HOST the
+ * same loop runs on the host without SysTick, for comparisons. */
 #include "hal.h"
 
 #include "cpg/cpg.h"
