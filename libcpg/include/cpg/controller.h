@@ -47,8 +47,15 @@
 /// calibration errors of the target, while a 3 deg uphill still walks).
 ///
 /// On-line learning (learn = true): each tick also treats the measured joint
-/// motion as a demonstration (kinesthetic teaching) and runs one RLS update of
-/// the joint type's regressor per joint.
+/// motion as a demonstration (kinesthetic teaching: the teaching state z of
+/// every joint advances every tick) and runs RLS updates of the joint type's
+/// regressor, spread over ticks round-robin: with learn_every = m, joint j
+/// updates on the ticks n (counted since init or reset) with n mod m = j mod m,
+/// so each tick runs the updates of 4/m joints and each regressor still gets
+/// one sample every m/2 ticks (m = 4: one joint per tick, the hip and the knee
+/// regressors alternately). It stays RLS: the weights are those of the batch
+/// solution over the samples used (tests/c/test_controller.c checks it,
+/// and the learning error against m = 1).
 ///
 /// | parameter        | default          | range (both builds) | unit  |
 /// |------------------|------------------|---------------------|-------|
@@ -70,6 +77,7 @@
 /// | level_offset_max | 0.02             | [0, 0.5]            | rad   |
 /// | q_limit          | 2 pi             | [1e-3, 1000]        | rad   |
 /// | dt_max           | 0.02             | [CPG_DT_MIN, CPG_DT_MAX] | s |
+/// | learn_every      | 4                | 1, 2 or 4           | ticks |
 /// Outside: CPG_ERR_ARG (non-finite: CPG_ERR_NUMERIC), in both builds; every
 /// bound is a value Q16.16 holds, so the builds accept the same defs (the
 /// rounding of a value to Q16.16 can decide within 1/2 LSB, 7.6e-6, of a bound).
@@ -78,7 +86,7 @@
 /// their joint; a violation found by the last guard of the tick is a safe
 /// stop (CPG_ERR_NUMERIC, CPG_MODE_FAULT, zero torques). Every failing call
 /// leaves the controller and its storage byte for byte unchanged (init
-/// validates everything, the regressors on scratch kernels, before it writes).
+/// validates everything, the regressors as views of the def, before it writes).
 ///
 /// Time base: cpg_controller_tick_us takes the tick period in integer
 /// microseconds, exact in both builds (the Q16.16 dt of 1 ms is 66 LSB =
@@ -164,7 +172,8 @@ typedef struct cpg_controller_def
     cpg_scalar level_offset_max;  ///< Clamp of the hip offset estimate, [0, 0.5] [rad].
     cpg_scalar q_limit;           ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
     cpg_scalar dt_max;            ///< Largest accepted dt, > 0 [s].
-    uint32_t internal_cookie;     ///< Set by cpg_controller_default_def(); do not touch.
+    int learn_every; ///< On-line learning: ticks between two updates of one joint, 1, 2 or 4 [-].
+    uint32_t internal_cookie; ///< Set by cpg_controller_default_def(); do not touch.
 } cpg_controller_def;
 
 /// The part of the def the controller keeps after init (the gait, lwr and pd
@@ -185,6 +194,7 @@ typedef struct cpg_controller_kept
     cpg_scalar q_limit;              ///< [rad]
     cpg_scalar dt_max;               ///< [s]
     bool learn;                      ///< On-line learning.
+    uint8_t learn_every;             ///< Ticks between two updates of one joint [-].
 } cpg_controller_kept;
 
 /// The controller. Read the documented fields only.
@@ -204,6 +214,7 @@ typedef struct cpg_controller
     uint32_t time_sub; ///< time below one LSB [2^-28 s].
 #endif
     int mode;                ///< cpg_mode.
+    uint8_t learn_slot;      ///< Ticks since init or reset, modulo learn_every [-].
     bool started;            ///< First tick seen.
     bool lead_lifted;        ///< Start-up: leading foot has left the ground.
     cpg_controller_kept def; ///< What init keeps of the def.
@@ -214,9 +225,10 @@ CPG_API size_t cpg_controller_storage_len(int n_basis, bool learn);
 /// Defaults per the table above (Table II of the paper; weights NULL).
 CPG_API cpg_controller_def cpg_controller_default_def(void);
 /// Initialise: validates the def, places every DMP on its limit cycle (a
-/// bounded pre-run of 3 periods at 1000 steps each, on kernels in a stack
-/// scratch of CPG_LWR_STORAGE_LEN(CPG_LWR_MAX_BASIS, false) scalars, 4 KB),
-/// and only then carves storage and copies the weights.
+/// bounded pre-run of 3 periods at 1000 steps each, on a regressor view that
+/// reads the def's weights in place and computes the kernel centres on the
+/// fly: no scratch, well under 1 KB of stack), and only then writes ctl,
+/// carves storage and copies the weights.
 /// The kernels are evaluated once per leg through cpg_lwr_basis, so the kernel
 /// window 2 n_half + 1 must not exceed CPG_LWR_MAX_WINDOW (41; the default
 /// h = 2.5 N gives at most 13 for any N, h = 5.6 N at most 9).
