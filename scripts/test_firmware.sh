@@ -75,7 +75,9 @@ echo "== firmware: flash budget of libcpg in the learning-capable images (record
 echo "   the M4F runtime image is gated with the other figures below)"
 # (m4 9,216 -> 10,300 B when sin/cos/exp moved into libcpg, image 3.8 KB smaller; m0 36,864 ->
 # 39,600 B for the inline Cortex-M0 fast paths cpg_mul_unit and cpg_recip, 2.3 KB)
-for t in m4:10300 m0:39600; do
+# (m4 10,300 -> 10,680 B, m0 39,600 -> 41,200 B: the hip level calibration of issue 12,
+# measured 10,472 / 40,408 B, plus about 2 %)
+for t in m4:10680 m0:41200; do
   IFS=: read -r core budget <<<"$t"
   fl=$("$PY" firmware_stub/tools/mapsize.py $B/$core/firmware_stub/cpg_fw.map | awk '{print $12}')
   if [ "$fl" -le "$budget" ]; then echo "$core: libcpg flash $fl B <= budget $budget B"
