@@ -7,9 +7,13 @@ against: the level calibration off, its clamp at 0.1 rad, phase couplings k_c 2 
 One line per setting; each cell is the final omega [rad/s] and its deviation from the row's
 reference (robot rows: the pendulum estimate of that robot; calibration rows: the setting's
 own nominal walk), or the fall time, or "stops" when the walk ends below half the nominal
-speed (cpg.robustness' survival rule). Writes OUT/results.txt.
+speed (cpg.robustness' survival rule). Then, with the defaults at fixed omega (adaptation
+off) set to each robot's pendulum estimate: the cadence pi / T_step (mean of the last 40
+steps), which eq (19) would have to agree with. Writes OUT/results.txt.
 Usage: experiments/frequency_ablation.py [--out DIR]  (~20 s on 2 cores)"""
 from __future__ import annotations
+
+import math
 
 import common
 from cpg import walks
@@ -49,6 +53,17 @@ def main() -> None:
                 stop = " stops" if s["speed_m_s"] < 0.5 * nom["speed_m_s"] else ""
                 cells.append("%.2f (%+.0f %%)%s" % (w, 100.0 * (w / ref - 1.0), stop))
             print("%-44s " % name + " | ".join("%-18s" % c for c in cells), flush=True)
+        print("\nfixed omega (adapt off) = the robot's pendulum estimate, defaults otherwise:")
+        fixed = [("nominal", 1.0), ("leg x0.8", 0.8), ("leg x1.25", 1.25)]
+        runs = walks.run([walks.options(a.model, adapt=False, leg_scale=s_,
+                                        omega0=walks.sim.PENDULUM_OMEGA / math.sqrt(s_))
+                          for _, s_ in fixed], 60.0, a.processes)
+        for (name, s_), s in zip(fixed, runs):
+            w = walks.sim.PENDULUM_OMEGA / math.sqrt(s_)
+            st = s["step_times_s"][-40:]
+            cad = "cadence %.2f rad/s" % (math.pi / (sum(st) / len(st))) if st else "no steps"
+            print("  %-10s omega %.2f rad/s: %s, %s" % (name, w, "fell at %.1f s" % s["fall_time_s"]
+                                                       if s["fell"] else "walks 60 s", cad), flush=True)
 
 
 if __name__ == "__main__":

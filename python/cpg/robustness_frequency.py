@@ -210,7 +210,7 @@ def rows(res: Dict[Tuple[Any, ...], Dict[str, Any]]) -> List[Dict[str, Any]]:
         m = res[key]
         d = _pct(m["omega_final_rad_s"], w_nom) if not m["fell"] else float("nan")
         row("1 calibration", "%s %+.0f mrad" % (key[1], 1000 * key[2]),
-            walk_ok(m) and abs(d) <= 100 * OFFSET_TOL, "%s, %+.1f %% vs nominal (<= %g %%)"
+            walk_ok(m) and not nom["fell"] and abs(d) <= 100 * OFFSET_TOL, "%s, %+.1f %% vs nominal (<= %g %%)"
             % (om(m), d, 100 * OFFSET_TOL))
     for group, label, keys in (("2 robot", "leg x %g", [k for k in res if k[0] == "leg"]),
                                ("2 robot", "torso mass x %g", [k for k in res if k[0] == "torso"])):
@@ -257,7 +257,7 @@ def rows(res: Dict[Tuple[Any, ...], Dict[str, Any]]) -> List[Dict[str, Any]]:
         "%d fell, spread %.2f %%" % (fell, 100 * spread))
     lm = res[("long",)]
     d = _pct(lm["omega_final_rad_s"], w_nom) if not lm["fell"] else float("nan")
-    row("4 600 s walk", "stays put", not lm["fell"] and abs(d) <= 100 * LONG_TOL,
+    row("4 600 s walk", "stays put", not lm["fell"] and not nom["fell"] and abs(d) <= 100 * LONG_TOL,
         "%s, %+.2f %% vs the 60 s walk" % (om(lm), d))
     for k in range(PUSH_PHASES):
         phase = 2.0 * math.pi * k / PUSH_PHASES
