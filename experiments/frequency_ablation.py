@@ -3,11 +3,11 @@
 """Frequency ablation (sim_box2d/README.md, "Frequency targets"): the final omega of 60 s walks
 from standing for the conditions of the issue-12 rows that decide between settings (the
 robot, calibration, the 3 deg slope), for the defaults and for the settings they were chosen
-against: the level calibration off, the hip amplitude off, both off (main's defaults
-before issue 12), the calibration's clamp at 0.1 rad, phase couplings k_c 2 / 4 / 16.
+against: the level calibration off (main's defaults before issue 12), its clamp at
+0.1 rad, phase couplings k_c 2 / 4 / 16.
 One line per setting; each cell is the final omega [rad/s] and its deviation from the row's
 reference (robot rows: the pendulum estimate of that robot; calibration rows and the 1 % larger
-hip swing: the setting's own nominal walk), or the fall time, or "stops" when the walk ends below half the nominal
+pattern amplitude r0: the setting's own nominal walk), or the fall time, or "stops" when the walk ends below half the nominal
 speed (cpg.robustness' survival rule). Then, with the defaults at fixed omega (adaptation
 off) set to each robot's pendulum estimate: the cadence pi / T_step (mean of the last 40
 steps), which eq (19) would have to agree with. Last, from the log of a 30 s walk with the
@@ -26,8 +26,6 @@ from cpg import sim, walks
 
 SETTINGS = (("defaults (k_c 8, level 0.3, clamp 0.02 rad)", {}),
             ("level calibration off", {"level_gain": 0.0}),
-            ("hip amplitude off (r0 0.7 as given)", {"hip_amplitude": 0.0}),
-            ("level calibration and hip amplitude off", {"level_gain": 0.0, "hip_amplitude": 0.0}),
             ("level clamp 0.1 rad", {"level_offset_max": 0.1}),
             ("k_c 2", {"phase_coupling": 2.0}),
             ("k_c 4", {"phase_coupling": 4.0}),
@@ -38,8 +36,8 @@ CONDITIONS = (("nominal", {}), ("leg x0.8", {"leg_scale": 0.8}), ("leg x1.25", {
               ("hips -10 mrad", {"encoder_offset": (-0.01, 0.0)}),
               ("knees +10 mrad", {"encoder_offset": (0.0, 0.01)}),
               ("uphill 3 deg", {"slope": 3.0, "terrain_at": 0.3}),
-              ("hip swing x1.01", {"hip_amplitude": 0.609 * 1.01}))
-CALIBRATION = ("hips", "knees", "hip swing")
+              ("r0 x1.01", {"r0": 0.707}))
+CALIBRATION = ("hips", "knees", "r0")
 
 
 def main() -> None:

@@ -75,7 +75,6 @@ cpg_controller_def cpg_controller_default_def(void)
     d.level_gain = CPG_S(0.0); /* the paper: no calibration */
     d.level_shank_ratio = CPG_S(1.0);
     d.level_offset_max = CPG_S(0.02);
-    d.hip_amplitude = CPG_S(0.0); /* the paper: r0 relative to the demonstration */
     d.q_limit = CPG_S(6.28318530717959);
     d.dt_max = CPG_S(0.02);
     d.learn_every = 4; /* one joint's RLS update per tick (controller.h) */
@@ -133,8 +132,7 @@ static cpg_status controller_dmp_step(cpg_dmp *dmp, const cpg_lwr *lwr, const cp
  * record (y, z) at phase 0 and pi. The limit cycle does not depend on omega.
  * Results go to cy/cz only on success. */
 static cpg_status controller_find_cycle(cpg_scalar r0, const cpg_dmp_def *dmp_def,
-                                        const cpg_lwr *lwr, cpg_scalar cy[2], cpg_scalar cz[2],
-                                        cpg_scalar *ptp)
+                                        const cpg_lwr *lwr, cpg_scalar cy[2], cpg_scalar cz[2])
 {
     cpg_dmp dmp;
     cpg_osc osc;
@@ -149,7 +147,6 @@ static cpg_status controller_find_cycle(cpg_scalar r0, const cpg_dmp_def *dmp_de
     (void)cpg_dmp_init(&dmp, &dd, lwr);
     cpg_status s = CPG_OK;
     cpg_scalar y_pi = CPG_S(0.0), z_pi = CPG_S(0.0);
-    cpg_scalar y_lo = CPG_VALUE_MAX, y_hi = cpg_neg(CPG_VALUE_MAX); /* of the last period */
     const cpg_scalar dphi = cpg_div(CPG_TWO_PI, cpg_from_int(CYCLE_STEPS));
     for (int i = 0; i < CYCLE_PERIODS * CYCLE_STEPS && s == CPG_OK; ++i)
     {
@@ -157,11 +154,6 @@ static cpg_status controller_find_cycle(cpg_scalar r0, const cpg_dmp_def *dmp_de
         {
             y_pi = dmp.y;
             z_pi = dmp.z;
-        }
-        if (i >= (CYCLE_PERIODS - 1) * CYCLE_STEPS)
-        {
-            y_lo = cpg_min(y_lo, dmp.y);
-            y_hi = cpg_max(y_hi, dmp.y);
         }
 #if defined(CPG_FIXED_POINT)
         /* 2pi / CYCLE_STEPS is not a whole number of LSBs: place each grid
@@ -185,8 +177,6 @@ static cpg_status controller_find_cycle(cpg_scalar r0, const cpg_dmp_def *dmp_de
         cz[0] = dmp.z;
         cy[1] = y_pi;
         cz[1] = z_pi;
-        if (ptp != NULL)
-            *ptp = cpg_sub(y_hi, y_lo);
     }
     return s;
 }
@@ -202,7 +192,6 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
     s = cpg_status_worst(s, cpg_check_range(d->phase_coupling, CPG_S(0.0), CPG_S(1000.0)));
     s = cpg_status_worst(s, cpg_check_range(d->phase_error_max, CPG_S(1e-3), CPG_PI));
     s = cpg_status_worst(s, cpg_check_range(d->level_gain, CPG_S(0.0), CPG_S(1.0)));
-    s = cpg_status_worst(s, cpg_check_range(d->hip_amplitude, CPG_S(0.0), CPG_PI));
     s = cpg_status_worst(
         s, cpg_check_range(d->level_shank_ratio, CPG_S(1e-3), CPG_CONTROLLER_SHANK_RATIO_MAX));
     s = cpg_status_worst(s, cpg_check_range(d->level_offset_max, CPG_S(0.0), CPG_S(0.5)));
@@ -235,39 +224,22 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
  * nothing is written before everything is validated and no scratch is needed:
  * the window check and the limit cycle of each type. */
 static cpg_status controller_probe(const cpg_controller_def *def, cpg_scalar cy[2][2],
-                                   cpg_scalar cz[2][2], cpg_scalar *r)
+                                   cpg_scalar cz[2][2])
 {
     cpg_lwr view;
     cpg_status s = cpg_lwr_init_view(&view, &def->lwr, NULL);
     /* the tick evaluates kernels through cpg_lwr_basis only */
     if (s == CPG_OK && 2 * view.n_half + 1 > CPG_LWR_MAX_WINDOW)
         s = CPG_ERR_ARG;
-    cpg_scalar r_run = def->gait.r0, ptp = CPG_S(0.0);
-    /* pass 0 at r0; with hip_amplitude set, pass 1 at the r that gives the hip that
-     * peak-to-peak (the limit cycle scales with r about y_m: the DMP is linear in f) */
-    const int passes = def->hip_amplitude > CPG_S(0.0) ? 2 : 1;
-    for (int pass = 0; pass < passes && s == CPG_OK; ++pass)
+    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
     {
-        if (pass == 1)
-        {
-            if (!(ptp > CPG_S(1e-3)))
-                return CPG_ERR_ARG; /* a flat hip pattern has no amplitude to scale */
-            r_run = cpg_div(cpg_mul(def->gait.r0, def->hip_amplitude), ptp);
-            s = cpg_check_range(r_run, CPG_S(0.0), CPG_OSC_R_MAX);
-        }
-        for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
-        {
-            if (def->weights[t] != NULL)
-                s = cpg_check_values(def->weights[t], 2 * def->lwr.n_basis);
-            if (s == CPG_OK)
-                s = cpg_lwr_init_view(&view, &def->lwr, def->weights[t]);
-            if (s == CPG_OK)
-                s = controller_find_cycle(r_run, &def->dmp[t], &view, cy[t], cz[t],
-                                          t == CPG_TYPE_HIP ? &ptp : NULL);
-        }
+        if (def->weights[t] != NULL)
+            s = cpg_check_values(def->weights[t], 2 * def->lwr.n_basis);
+        if (s == CPG_OK)
+            s = cpg_lwr_init_view(&view, &def->lwr, def->weights[t]);
+        if (s == CPG_OK)
+            s = controller_find_cycle(def->gait.r0, &def->dmp[t], &view, cy[t], cz[t]);
     }
-    if (s == CPG_OK)
-        *r = r_run;
     return s;
 }
 
@@ -310,10 +282,10 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     /* Validate everything first, into locals (the regressors as views of the
      * def's weights): a failing init leaves *ctl and the storage byte for
      * byte as they were. Only then write both, which cannot fail any more. */
-    cpg_scalar cy[CPG_TYPE_COUNT][2], cz[CPG_TYPE_COUNT][2], r_run = CPG_S(0.0);
+    cpg_scalar cy[CPG_TYPE_COUNT][2], cz[CPG_TYPE_COUNT][2];
     s = controller_check_modules(def, &ctl->lwr[0]);
     if (s == CPG_OK)
-        s = controller_probe(def, cy, cz, &r_run);
+        s = controller_probe(def, cy, cz);
     if (s != CPG_OK)
         return s;
     memset(ctl, 0, sizeof *ctl);
@@ -341,9 +313,7 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     ctl->def.learn = def->lwr.learn;
     ctl->def.learn_every = (uint8_t)def->learn_every;
     /* validated above: these cannot fail */
-    cpg_gait_def gd = def->gait;
-    gd.r0 = r_run; /* validated by the probe */
-    (void)cpg_gait_init(&ctl->gait, &gd);
+    (void)cpg_gait_init(&ctl->gait, &def->gait);
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
         (void)cpg_pd_init(&ctl->pd[t], &def->pd[t]);
     /* the knee regressor reuses the hip's centre tables (same kernels) */
@@ -699,8 +669,7 @@ cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_s
     cpg_lwr view = ctl->lwr[type];
     view.w = (cpg_scalar *)(uintptr_t)w;
     cpg_scalar cy[2], cz[2];
-    cpg_status s =
-        controller_find_cycle(ctl->gait.def.r0, &ctl->def.dmp[type], &view, cy, cz, NULL);
+    cpg_status s = controller_find_cycle(ctl->gait.def.r0, &ctl->def.dmp[type], &view, cy, cz);
     if (s == CPG_OK)
         s = cpg_lwr_set_weights(&ctl->lwr[type], w, n);
     if (s == CPG_OK)

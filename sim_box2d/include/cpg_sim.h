@@ -64,8 +64,7 @@ extern "C"
         double kd;              ///< Both joint types [N m s/rad].
         double phase_coupling;  ///< k_c of the controller's phase coupling, 0 = off [1/s].
         double phase_error_max; ///< Clamp of the coupling's robot-phase error, (0, pi] [rad].
-        double level_gain;    ///< Hip level calibration gain per heel strike, [0, 1], 0 = off [-].
-        double hip_amplitude; ///< Peak-to-peak of the hip pattern, 0 = r0 as given [rad].
+        double level_gain; ///< Hip level calibration gain per heel strike, [0, 1], 0 = off [-].
         double level_offset_max; ///< Clamp of the hip level calibration's estimate, [0, 0.5] [rad].
         double tau_max;          ///< Torque limit per joint [N m].
         int torso_locked;        ///< 1: boom holds torso pitch; 0: free pitch.

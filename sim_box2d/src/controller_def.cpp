@@ -100,7 +100,6 @@ cpg_controller_def controller_def(const cpg_sim_config &cfg, const Model &m,
     def.phase_error_max = S(cfg.phase_error_max);
     def.level_gain = S(cfg.level_gain);
     def.level_offset_max = S(cfg.level_offset_max);
-    def.hip_amplitude = S(cfg.hip_amplitude);
     {
         // the robot's leg: knee to foot centre over hip to knee (both scale with the legs)
         const BipedParams b;

@@ -69,7 +69,6 @@ extern "C"
         c.phase_error_max = D(d.phase_error_max);
         c.level_gain = D(d.level_gain);
         c.level_offset_max = D(d.level_offset_max);
-        c.hip_amplitude = D(d.hip_amplitude);
         c.tau_max = D(d.pd[CPG_TYPE_HIP].tau_max);
         c.refractory_s = D(d.gait.refractory_s);
         c.startup_duration = D(d.startup_duration);
@@ -121,7 +120,6 @@ extern "C"
         c.kd = 0.2;              // Table II: 0.05
         c.phase_coupling = 8.0;  // the paper: 0 (reset only)
         c.level_gain = 0.3;      // the paper: no calibration (issue 12, sim_box2d/README.md)
-        c.hip_amplitude = 0.609; // the bundled model's hip swing at r0 0.7 (issue 12); paper: off
         return c;
     }
 

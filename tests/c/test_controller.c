@@ -361,17 +361,11 @@ static int test_controller_bad_defs(void)
     bad.internal_cookie = 7;
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_ARG);
     CPG_ENSURE(cpg_test_asserts == a0 + 4);
-    for (int k = 0; k < 24; ++k)
+    for (int k = 0; k < 22; ++k)
     {
         bad = d;
         switch (k)
         {
-        case 22:
-            bad.hip_amplitude = S(-0.1);
-            break;
-        case 23:
-            bad.hip_amplitude = S(3.2); /* > pi */
-            break;
         case 18:
             bad.level_gain = S(-0.1);
             break;
@@ -469,9 +463,6 @@ static int test_controller_bad_defs(void)
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
     bad = d;
     bad.level_gain = cpg_test_nan();
-    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
-    bad = d;
-    bad.hip_amplitude = cpg_test_nan();
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, w_nan, 2 * NB),
                          CPG_ERR_NUMERIC);
@@ -607,57 +598,6 @@ static int test_controller_phase_coupling(void)
     printf("     coupled ticks: %d shifted, %d clamped, %d near a turning point\n", shifted,
            clamped, skipped);
     CPG_ENSURE(shifted > 50 && clamped > 20 && skipped > 0);
-    return 0;
-}
-
-/* hip_amplitude: the hip pattern the tick commands (no contacts: the oscillators run
- * free at omega0 from the DMPs' limit cycle) swings by hip_amplitude peak to peak, and
- * the knee's swing scales by the same factor as r; a flat hip pattern (no weights)
- * cannot be scaled (CPG_ERR_ARG). */
-static double pattern_swing(const cpg_controller_def *d, int joint, double *r)
-{
-    cpg_controller ctl;
-    if (cpg_controller_init(&ctl, d, storage, sizeof storage / sizeof storage[0]) != CPG_OK)
-        return -1.0;
-    *r = D(ctl.gait.def.r0);
-    cpg_sensors in;
-    memset(&in, 0, sizeof in);
-    cpg_output out;
-    double lo = 1e9, hi = -1e9;
-    for (long i = 0; i < 3 * 2 * T_TICKS; ++i) /* three periods: the last two are measured */
-    {
-        if (cpg_controller_tick(&ctl, &in, S(DT), &out) != CPG_OK)
-            return -1.0;
-        if (i >= 2 * T_TICKS)
-        {
-            lo = fmin(lo, D(out.q_des[joint]));
-            hi = fmax(hi, D(out.q_des[joint]));
-        }
-    }
-    return hi - lo;
-}
-
-static int test_controller_hip_amplitude(void)
-{
-    cpg_controller_def d = walk_def(false);
-    double r_off = 0.0, r_on = 0.0;
-    const double hip0 = pattern_swing(&d, CPG_JOINT_L_HIP, &r_off);
-    const double knee0 = pattern_swing(&d, CPG_JOINT_L_KNEE, &r_off);
-    CPG_ENSURE(hip0 > 0.1 && knee0 > 0.1 && r_off == D(d.gait.r0));
-    const double amp = 0.8 * hip0;
-    d.hip_amplitude = S(amp);
-    const double hip1 = pattern_swing(&d, CPG_JOINT_L_HIP, &r_on);
-    const double knee1 = pattern_swing(&d, CPG_JOINT_L_KNEE, &r_on);
-    /* the init's limit cycle is on a 1000-step phase grid, the tick's at 1/1024 s */
-    CPG_ENSURE_NEAR(hip1, amp, 3e-3 * amp);
-    CPG_ENSURE_NEAR(knee1 / knee0, r_on / r_off, 3e-3);
-    CPG_ENSURE_NEAR(r_on / r_off, hip1 / hip0, 3e-3);
-    cpg_controller ctl;
-    cpg_controller_def flat = cpg_controller_default_def();
-    flat.startup_duration = S(0.0);
-    flat.hip_amplitude = S(0.5);
-    CPG_ENSURE_STATUS(cpg_controller_init(&ctl, &flat, storage, sizeof storage / sizeof storage[0]),
-                      CPG_ERR_ARG);
     return 0;
 }
 
@@ -1420,7 +1360,6 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_phase_coupling);
     CPG_RUN(test_controller_level);
     CPG_RUN(test_controller_level_geometry);
-    CPG_RUN(test_controller_hip_amplitude);
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_online_learning);
     CPG_RUN(test_controller_round_robin_is_rls);

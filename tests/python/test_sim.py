@@ -242,7 +242,7 @@ def test_pendulum_estimate_is_eq21_with_the_corrected_ratio():
 
 
 _FLOAT_OPTIONS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "phase_coupling",
-                  "phase_error_max", "level_gain", "level_offset_max", "hip_amplitude",
+                  "phase_error_max", "level_gain", "level_offset_max",
                   "tau_max",
                   "refractory_s", "startup_duration", "startup_knee_lift", "startup_timeout",
                   "init_hip", "init_knee", "init_noise", "torso_mass", "thigh_com", "foot_radius",

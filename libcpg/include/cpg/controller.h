@@ -46,14 +46,6 @@
 /// on a slope it would level the feet with the ground, hence the clamp (20 mrad: the
 /// calibration errors of the target, while a 3 deg uphill still walks).
 ///
-/// Hip amplitude (hip_amplitude > 0; a deviation from the paper, off by default): init
-/// measures the peak-to-peak of the hip's limit cycle at gait.r0 and runs every oscillator
-/// at r = r0 hip_amplitude / peak-to-peak instead, so the robot's hip swing is a robot
-/// parameter and the demonstration gives the shape only (a demonstrator's larger or smaller
-/// swing would otherwise set the walking frequency: sim_box2d/README.md). The knee scales by
-/// the same factor. cpg_controller_set_weights keeps that r. A hip pattern flatter than
-/// 1e-3 rad, or an r beyond [0, 100], is CPG_ERR_ARG.
-///
 /// On-line learning (learn = true): each tick also treats the measured joint
 /// motion as a demonstration (kinesthetic teaching: the teaching state z of
 /// every joint advances every tick) and runs RLS updates of the joint type's
@@ -83,7 +75,6 @@
 /// | level_gain       | 0 (off)          | [0, 1]              | -     |
 /// | level_shank_ratio| 1                | [1e-3, 10]          | -     |
 /// | level_offset_max | 0.02             | [0, 0.5]            | rad   |
-/// | hip_amplitude    | 0 (off)          | [0, pi]             | rad   |
 /// | q_limit          | 2 pi             | [1e-3, 1000]        | rad   |
 /// | dt_max           | 0.02             | [CPG_DT_MIN, CPG_DT_MAX] | s |
 /// | learn_every      | 4                | 1, 2 or 4           | ticks |
@@ -179,8 +170,6 @@ typedef struct cpg_controller_def
     cpg_scalar level_gain; ///< Hip level calibration gain per heel strike, [0, 1], 0 = off [-].
     cpg_scalar level_shank_ratio; ///< Shank length over thigh length, (0, 10] [-].
     cpg_scalar level_offset_max;  ///< Clamp of the hip offset estimate, [0, 0.5] [rad].
-    cpg_scalar hip_amplitude;     ///< Peak-to-peak of the hip pattern; r0 is scaled at init to give
-                                  ///< it, in [0, pi], 0 = off (r0 as given) [rad].
     cpg_scalar q_limit;           ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
     cpg_scalar dt_max;            ///< Largest accepted dt, > 0 [s].
     int learn_every; ///< On-line learning: ticks between two updates of one joint, 1, 2 or 4 [-].
