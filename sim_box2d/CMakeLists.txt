@@ -54,7 +54,7 @@ install(FILES ${CPG_SIM_MODEL_SOURCE} DESTINATION ${CPG_SIM_MODEL_DIR})
 
 if(CPG_BUILD_TESTS)
   find_package(ZLIB REQUIRED) # the tests' independent CRC-32
-  foreach(t sim_model model_file metrics disturbances)
+  foreach(t sim_model model_file metrics disturbances plant_api)
     add_executable(test_${t} tests/test_${t}.cpp)
     target_include_directories(test_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
     target_link_libraries(test_${t} PRIVATE cpg_sim ZLIB::ZLIB)
@@ -64,6 +64,14 @@ if(CPG_BUILD_TESTS)
   add_test(NAME sim.model_file COMMAND test_model_file ${CPG_SIM_MODEL_SOURCE})
   add_test(NAME sim.metrics COMMAND test_metrics)
   add_test(NAME sim.disturbances COMMAND test_disturbances ${PROJECT_SOURCE_DIR})
+  add_test(NAME sim.plant_api COMMAND test_plant_api ${CPG_SIM_MODEL_SOURCE})
+
+  # The walks of the binary against hashes recorded before the plant API (same bit for bit).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME sim.same_log COMMAND ${Python3_EXECUTABLE}
+      ${CMAKE_CURRENT_SOURCE_DIR}/tests/same_log.py $<TARGET_FILE:sim_box2d>)
+  endif()
 
   # The binary end to end: --help names the default model it uses, a 3 s walk of the
   # default model started from another directory, and bad input.

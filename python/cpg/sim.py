@@ -37,8 +37,8 @@ except ImportError as exc:  # pragma: no cover - depends on the build
         "Install Box2D's headers (Debian: sudo apt-get install libbox2d-dev), then reinstall: "
         "pip install --force-reinstall ./python", name="cpg._sim") from exc
 
-__all__ = ["Sim", "SimError", "Walk", "walk", "LOG_COLUMNS", "PENDULUM_OMEGA", "default_demo",
-           "default_model"]
+__all__ = ["Sim", "SimError", "Walk", "walk", "BODIES", "BODY_FIELDS", "LOG_COLUMNS",
+           "PENDULUM_OMEGA", "default_demo", "default_model"]
 
 #: Pendulum estimate of the walking frequency, eq (21), docs/paper.md erratum 7 [rad/s].
 PENDULUM_OMEGA: float = float(lib.cpg_sim_pendulum_omega())
@@ -62,6 +62,39 @@ _INT_FIELDS = tuple(k for k in _FIELDS if _CONFIG[k].type.cname != "double")
 _INT_MAX = 2**31 - 1  # the C fields are int or unsigned
 _MAX_TICKS = int(lib.cpg_sim_max_ticks())  # most ticks one sim walks
 _JOINT_TYPES = {"hip": 0, "knee": 1}
+#: The links, in the order of ``full_state()["body"]`` (cpg_sim_body).
+BODIES = ("torso", "l_thigh", "l_shank", "r_thigh", "r_shank")
+#: Columns of ``full_state()["body"]``: body origin x, y [m], angle [rad], centre-of-mass
+#: velocity vx, vy [m/s], angular velocity omega [rad/s] (cpg_sim_body_state).
+BODY_FIELDS = ("x", "y", "angle", "vx", "vy", "omega")
+
+
+def _vector(value: Any, name: str, n: int) -> np.ndarray:
+    """value as n finite floats, or a ValueError naming it."""
+    try:
+        v = np.asarray(value, dtype=np.float64).ravel()
+    except (TypeError, ValueError):
+        raise ValueError("%s must be %d numbers, got %r" % (name, n, value)) from None
+    if v.size != n:
+        raise ValueError("%s must have %d values, got %d" % (name, n, v.size))
+    if not np.all(np.isfinite(v)):
+        raise ValueError("%s must be finite, got %r" % (name, v.tolist()))
+    return np.ascontiguousarray(v)
+
+
+def _ticks(n: Any) -> int:
+    if not (isinstance(n, (int, np.integer)) and 0 <= n <= _MAX_TICKS):
+        raise ValueError("n must be an integer in [0, %d] ticks, got %r" % (_MAX_TICKS, n))
+    return int(n)
+
+
+def _body(body: Any) -> int:
+    if isinstance(body, str) and body in BODIES:
+        return BODIES.index(body)
+    if isinstance(body, (int, np.integer)) and not isinstance(body, bool) \
+            and 0 <= body < len(BODIES):
+        return int(body)
+    raise ValueError("body must be one of %s or 0..4, got %r" % (list(BODIES), body))
 
 
 class SimError(RuntimeError):
@@ -223,6 +256,114 @@ class Sim:
         if rc == lib.CPG_SIM_ERR_CPG:
             raise SimError(rc, "controller error: %s" % self.summary().get("cpg_error"))
         return rc == lib.CPG_SIM_OK
+
+    # -- the plant API for outside controllers (sim_box2d/include/cpg_sim.h) --
+
+    def control(self) -> np.ndarray:
+        """libcpg's torques for this tick (4) [N m], clamped to tau_max, without stepping the
+        plant; the next step_torques / step_residual tick logs this controller output."""
+        tau = np.zeros(4)
+        rc = lib.cpg_sim_control(self._sim, ffi.cast("double *", ffi.from_buffer(tau)), 4)
+        if rc == lib.CPG_SIM_ERR_CPG:
+            raise SimError(rc, "controller error: %s" % self.summary().get("cpg_error"))
+        return tau
+
+    def step_torques(self, tau: Any, n: int = 1) -> bool:
+        """n ticks of the plant at the joint torques tau (4: L hip, L knee, R hip, R knee,
+        robot convention, held) [N m], clamped to +-tau_max, through the walk's actuation; the
+        CPG does not run. Returns False once the robot has fallen."""
+        t = _vector(tau, "tau", 4)
+        n = _ticks(n)
+        return self._advanced(lib.cpg_sim_step_torques(
+            self._sim, ffi.cast("double *", ffi.from_buffer(t)), 4, n))
+
+    def step_residual(self, residual: Any, n: int = 1) -> bool:
+        """n ticks with libcpg's torques plus residual (4, held) [N m], the sum clamped to
+        +-tau_max; a zero residual walks exactly as step(n)."""
+        r = _vector(residual, "residual", 4)
+        n = _ticks(n)
+        return self._advanced(lib.cpg_sim_step_residual(
+            self._sim, ffi.cast("double *", ffi.from_buffer(r)), 4, n))
+
+    def modulate(self, omega_hat: float, r0: float, y_m_hip: float, y_m_knee: float) -> None:
+        """Set the CPG's frequency estimate [rad/s], amplitude r0 [-] and offsets y_m of the
+        hips and knees [rad] (as the config's y_m_hip, y_m_knee) from now on."""
+        v = _vector([omega_hat, r0, y_m_hip, y_m_knee], "(omega_hat, r0, y_m_hip, y_m_knee)", 4)
+        if lib.cpg_sim_modulate(self._sim, *[float(x) for x in v]) != lib.CPG_SIM_OK:
+            raise ValueError("modulate: libcpg refuses omega_hat %r rad/s or r0 %r (omega_hat "
+                             "within the oscillator's range, r0 >= 0)" % (v[0], v[1]))
+
+    def pattern_params(self) -> Dict[str, float]:
+        """The nominal r0 [-], y_m_hip and y_m_knee [rad] the controller was built with
+        (y_m_hip resolved when 'sym')."""
+        out = np.zeros(3)
+        lib.cpg_sim_pattern_params(self._sim, ffi.cast("double *", ffi.from_buffer(out)), 3)
+        return {"r0": float(out[0]), "y_m_hip": float(out[1]), "y_m_knee": float(out[2])}
+
+    def full_state(self) -> Dict[str, Any]:
+        """Every link (``body``: (5, 6) in BODIES x BODY_FIELDS order, SI), the joints
+        (``q`` [rad], ``qd`` [rad/s]), raw foot ``contact`` (2 bool), last ``torque`` [N m],
+        ``hip_height`` above the ground under it [m], ``foot`` centres (L x, L y, R x, R y)
+        [m], the CPG's ``phi`` (L, R hip oscillators) [rad] and ``omega_hat`` [rad/s],
+        ``cpg_ticks``, ``fell`` and ``t`` [s]."""
+        s = ffi.new("cpg_sim_full_state *")
+        lib.cpg_sim_get_full_state(self._sim, s)
+        body = np.array([[getattr(s.body[i], f) for f in BODY_FIELDS] for i in range(5)])
+        return {"t": s.t, "body": body, "q": np.array(list(s.q)), "qd": np.array(list(s.qd)),
+                "contact": np.array([bool(s.contact[0]), bool(s.contact[1])]),
+                "torque": np.array(list(s.torque)), "hip_height": s.hip_height,
+                "foot": np.array(list(s.foot)), "phi": np.array(list(s.phi)),
+                "omega_hat": s.omega_hat, "cpg_ticks": s.cpg_ticks, "fell": bool(s.fell)}
+
+    def set_state(self, state: Any) -> bool:
+        """Place every link: ``state`` is a full_state() dict (its ``body`` is used) or a
+        (5, 6) array. Time, the controller and the solver's caches are kept; the fall test
+        runs on the new posture. Returns False if the placed robot has fallen. A bad state
+        (not finite, links not joined, beyond the joint limits, ...) is a ValueError saying
+        which, and nothing changes."""
+        body = state["body"] if isinstance(state, dict) else state
+        try:
+            b = np.asarray(body, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError("state body must be a (5, 6) array of numbers") from None
+        if b.shape != (5, 6):
+            raise ValueError("state body must have shape (5, 6) (BODIES x BODY_FIELDS), got %s"
+                             % (b.shape,))
+        s = ffi.new("cpg_sim_full_state *")
+        for i in range(5):
+            for k, f in enumerate(BODY_FIELDS):
+                setattr(s.body[i], f, float(b[i, k]))
+        err = ffi.new("char[512]")
+        rc = lib.cpg_sim_set_full_state(self._sim, s, err, 512)
+        if rc == lib.CPG_SIM_ERR_ARG:
+            raise ValueError("state: " + ffi.string(err).decode(errors="replace"))
+        return rc == lib.CPG_SIM_OK
+
+    def _push(self, fn: Any, name: str, body: Any, v: Any, point: Any, vmax: float) -> None:
+        i = _body(body)
+        vec = _vector(v, name, 2)
+        if np.hypot(*vec) > vmax:
+            raise ValueError("%s: magnitude must be <= %g, got %r" % (name, vmax, vec.tolist()))
+        p = ffi.NULL
+        if point is not None:
+            pt = _vector(point, "point", 2)
+            if np.hypot(*pt) > 1.0:
+                raise ValueError("point must be within 1 m of the body origin, got %r"
+                                 % pt.tolist())
+            p = ffi.new("double[2]", [float(pt[0]), float(pt[1])])
+        if fn(self._sim, i, ffi.new("double[2]", [float(vec[0]), float(vec[1])]), p) \
+                != lib.CPG_SIM_OK:
+            raise ValueError("%s refused" % name)  # pragma: no cover - checked above
+
+    def apply_impulse(self, body: Any, impulse: Any, point: Any = None) -> None:
+        """An impulse (forward, up) [N s] on a link (a BODIES name or index) at once, at its
+        centre of mass or at ``point`` (x, y) of its body frame [m]; |impulse| <= 100 N s."""
+        self._push(lib.cpg_sim_apply_impulse, "impulse", body, impulse, point, 100.0)
+
+    def apply_force(self, body: Any, force: Any, point: Any = None) -> None:
+        """A force (forward, up) [N] on a link during the next tick, at its centre of mass or
+        at ``point`` of its body frame [m]; |force| <= 1e4 N."""
+        self._push(lib.cpg_sim_apply_force, "force", body, force, point, 1e4)
 
     def state(self) -> Dict[str, Any]:
         s = ffi.new("cpg_sim_state *")

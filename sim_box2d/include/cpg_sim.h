@@ -8,6 +8,15 @@
 /// &sim, err, sizeof err); cpg_sim_run(sim, seconds); read the state, the log
 /// (one row per tick, columns named by cpg_sim_log_column) and the summary
 /// (JSON); cpg_sim_destroy(sim). All quantities are SI.
+///
+/// Outside controllers (the plant API): the sim is the plant, libcpg's controller one client.
+/// cpg_sim_step(sim, n) is, tick by tick, exactly cpg_sim_control (libcpg reads the sensors
+/// and returns its torques) followed by cpg_sim_step_torques with those torques. Another
+/// controller calls cpg_sim_step_torques alone (the CPG does not run: its log columns are
+/// NaN), or cpg_sim_step_residual (the CPG runs and the given torques add to its own).
+/// cpg_sim_get_full_state / cpg_sim_set_full_state read and place every link;
+/// cpg_sim_apply_impulse / cpg_sim_apply_force push any link at any point. Every call
+/// checks its input first and on an error returns CPG_SIM_ERR_ARG with nothing changed.
 #ifndef CPG_SIM_H
 #define CPG_SIM_H
 
@@ -141,6 +150,49 @@ extern "C"
         int fell;         ///< 1 if fallen.
     } cpg_sim_state;
 
+    /// The links, in this order in cpg_sim_full_state.body.
+    typedef enum cpg_sim_body
+    {
+        CPG_SIM_BODY_TORSO = 0,
+        CPG_SIM_BODY_L_THIGH = 1,
+        CPG_SIM_BODY_L_SHANK = 2,
+        CPG_SIM_BODY_R_THIGH = 3,
+        CPG_SIM_BODY_R_SHANK = 4,
+        CPG_SIM_BODY_COUNT = 5
+    } cpg_sim_body;
+
+    /// One link's rigid-body state. The body frame's origin is the link's proximal joint
+    /// (torso: the hip; thigh: the hip; shank: the knee), its y axis points from the distal
+    /// end to the origin (a link at angle 0 hangs straight down). These are Box2D's own
+    /// variables, so a state read and set back is the same bit for bit.
+    typedef struct cpg_sim_body_state
+    {
+        double x;     ///< Body origin, forward [m].
+        double y;     ///< Body origin, up [m].
+        double angle; ///< Body angle, + swings the lower end forward [rad].
+        double vx;    ///< Centre-of-mass velocity, forward [m/s].
+        double vy;    ///< Centre-of-mass velocity, up [m/s].
+        double omega; ///< Angular velocity [rad/s].
+    } cpg_sim_body_state;
+
+    /// The full state: what cpg_sim_set_full_state places (t and body) and what follows
+    /// from it (joints, contacts, heights), plus the CPG's phase and frequency.
+    typedef struct cpg_sim_full_state
+    {
+        double t;                                    ///< [s]
+        cpg_sim_body_state body[CPG_SIM_BODY_COUNT]; ///< (5) cpg_sim_body order.
+        double q[4];       ///< Joint angles L hip, L knee, R hip, R knee (robot q) [rad].
+        double qd[4];      ///< Joint rates [rad/s].
+        int contact[2];    ///< Raw foot contacts L, R (true values, no sensor faults) [-].
+        double torque[4];  ///< Torques of the last tick, after the limit [N m].
+        double hip_height; ///< Hip above the ground under it [m].
+        double foot[4];    ///< Foot centres L x, L y, R x, R y [m].
+        double phi[2];     ///< CPG phase of the L and R hip oscillators, last tick [rad].
+        double omega_hat;  ///< CPG frequency estimate [rad/s].
+        int cpg_ticks;     ///< Ticks the CPG (libcpg controller) has run [-].
+        int fell;          ///< 1 if fallen (the sim stops advancing).
+    } cpg_sim_full_state;
+
     typedef struct cpg_sim cpg_sim;
 
     /// The walking defaults: the paper's config with the set chosen by
@@ -170,6 +222,61 @@ extern "C"
     /// Advance by a duration [s] (rounded to ticks; as cpg_sim_step).
     int cpg_sim_run(cpg_sim *sim, double seconds);
     void cpg_sim_get_state(const cpg_sim *sim, cpg_sim_state *out);
+
+    /// Run libcpg's controller on this tick's sensor readings (offsets, noise and contact
+    /// faults as configured) and return its torques, clamped to +-tau_max (4) [N m],
+    /// without stepping the plant; the next cpg_sim_step_torques /
+    /// cpg_sim_step_residual tick logs this controller output. Called again before the
+    /// plant steps it returns the same torques (the controller ticks once per plant tick).
+    /// @return CPG_SIM_OK, CPG_SIM_FELL (nothing done), CPG_SIM_ERR_CPG, CPG_SIM_ERR_ARG
+    /// (NULL).
+    int cpg_sim_control(cpg_sim *sim, double *tau, size_t n_tau);
+    /// Step n ticks of the plant with the joint torques tau (n_tau == 4, L hip, L knee,
+    /// R hip, R knee, robot convention, held for the n ticks) [N m], through the same
+    /// actuation as the walk (cfg.actuation) and clamped to +-tau_max as libcpg's are.
+    /// The CPG does not run (unless cpg_sim_control ran for the first tick).
+    /// @return CPG_SIM_OK, CPG_SIM_FELL, CPG_SIM_ERR_ARG (NULL, n_tau != 4, a non-finite
+    /// torque, n < 0 or beyond cpg_sim_max_ticks(); nothing done).
+    int cpg_sim_step_torques(cpg_sim *sim, const double *tau, size_t n_tau, long n);
+    /// Step n ticks with libcpg's torques plus the residual (4, held) [N m], the sum clamped
+    /// to +-tau_max: each tick is cpg_sim_control, the sum, cpg_sim_step_torques. A zero
+    /// residual walks exactly as cpg_sim_step.
+    /// @return as cpg_sim_step_torques, and CPG_SIM_ERR_CPG.
+    int cpg_sim_step_residual(cpg_sim *sim, const double *residual, size_t n_res, long n);
+    /// Set the CPG's frequency estimate omega_hat [rad/s], relative amplitude r0 of every
+    /// oscillator [-] and the pattern offsets y_m of the hips and knees (both legs) [rad]
+    /// from now on (eq (19) keeps adapting omega_hat at heel strikes).
+    /// @return CPG_SIM_OK, CPG_SIM_ERR_ARG (non-finite or refused by libcpg: omega_hat
+    /// outside the oscillator's range, r0 < 0; nothing changed).
+    int cpg_sim_modulate(cpg_sim *sim, double omega_hat, double r0, double y_m_hip,
+                         double y_m_knee);
+    /// The nominal r0 [-] and offsets y_m hip, knee [rad] the controller was built with
+    /// (3 values: r0, y_m_hip, y_m_knee).
+    int cpg_sim_pattern_params(const cpg_sim *sim, double *out, size_t n_out);
+    /// The full state. @return CPG_SIM_OK or CPG_SIM_ERR_ARG (NULL).
+    int cpg_sim_get_full_state(const cpg_sim *sim, cpg_sim_full_state *out);
+    /// Place every link (st->body; the other fields are ignored) and re-run the fall test
+    /// on the new posture (a fall is cleared if the new state is not fallen); time, the
+    /// controller and the solver's warm-start caches are kept. Checked first: every value
+    /// finite, speeds <= 100 m/s and 1000 rad/s, links joined (joint anchors within 2 mm),
+    /// joint angles within the limits +-0.05 rad, with the torso locked its angle 0 and
+    /// angular velocity 0, x within the ground's extent.
+    /// @return CPG_SIM_OK, CPG_SIM_FELL (placed, and fallen), CPG_SIM_ERR_ARG (nothing
+    /// changed; err, if not NULL, says which check failed).
+    int cpg_sim_set_full_state(cpg_sim *sim, const cpg_sim_full_state *st, char *err,
+                               size_t err_len);
+    /// An impulse (j[0] forward, j[1] up) [N s] on a link (cpg_sim_body), at once: at its
+    /// centre of mass (point NULL) or at point (x, y) of its body frame [m]. Recorded in the
+    /// summary (external_impulses). The configured push (cfg.push_impulse) is this call on
+    /// the torso's centre of mass.
+    /// @return CPG_SIM_OK, CPG_SIM_ERR_ARG (NULL j, bad body, non-finite or |j| > 100 N s,
+    /// point non-finite or beyond 1 m).
+    int cpg_sim_apply_impulse(cpg_sim *sim, int body, const double *j, const double *point);
+    /// A force (f[0] forward, f[1] up) [N] on a link during the next tick (every substep),
+    /// at its centre of mass (point NULL) or at point (x, y) of its body frame [m]; several
+    /// add. Counted in the summary (external_force_ticks).
+    /// @return as cpg_sim_apply_impulse (|f| <= 1e4 N).
+    int cpg_sim_apply_force(cpg_sim *sim, int body, const double *f, const double *point);
     /// Log: rows so far and the fixed number of columns.
     size_t cpg_sim_log_rows(const cpg_sim *sim);
     size_t cpg_sim_log_cols(void);

@@ -224,10 +224,50 @@ void Biped::set_torques(const std::array<double, 4> &tau)
     tau_ = tau;
 }
 
-void Biped::push(double impulse)
+b2Body *Biped::link(int i) const
+{
+    return i == 0 ? torso_
+                  : (i == 1 ? thigh_[0] : (i == 2 ? shank_[0] : (i == 3 ? thigh_[1] : shank_[1])));
+}
+
+void Biped::apply_impulse(int i, double jx, double jy, const double *local)
 {
     // world units: the momentum's length scales by `scale`, the mass does not
-    torso_->ApplyLinearImpulseToCenter(b2Vec2(static_cast<float>(impulse * p_.scale), 0.0f), true);
+    const double S = p_.scale;
+    b2Body *b = link(i);
+    const b2Vec2 j(static_cast<float>(jx * S), static_cast<float>(jy * S));
+    if (local == nullptr)
+        b->ApplyLinearImpulseToCenter(j, true);
+    else
+        b->ApplyLinearImpulse(j,
+                              b->GetWorldPoint(b2Vec2(static_cast<float>(local[0] * S),
+                                                      static_cast<float>(local[1] * S))),
+                              true);
+}
+
+void Biped::apply_force(int i, double fx, double fy, const double *local)
+{
+    const double S = p_.scale;
+    Force f;
+    f.body = link(i);
+    f.f.Set(static_cast<float>(fx * S), static_cast<float>(fy * S));
+    f.centre = local == nullptr;
+    f.point = f.centre ? b2Vec2(0.0f, 0.0f)
+                       : b2Vec2(static_cast<float>(local[0] * S), static_cast<float>(local[1] * S));
+    forces_.push_back(f);
+}
+
+// Box2D clears the forces after every Step: the held ones go in before each substep, at the
+// body point where the body is then.
+void Biped::apply_forces()
+{
+    for (const Force &f : forces_)
+    {
+        if (f.centre)
+            f.body->ApplyForceToCenter(f.f, true);
+        else
+            f.body->ApplyForce(f.f, f.body->GetWorldPoint(f.point), true);
+    }
 }
 
 void Biped::step()
@@ -253,7 +293,9 @@ void Biped::step()
     }
     if (p_.substeps == 1 && !p_.penalty)
     {
+        apply_forces();
         world_->Step(static_cast<float>(p_.dt), p_.velocity_iterations, p_.position_iterations);
+        forces_.clear();
         return;
     }
     fn_peak_ = 0.0;
@@ -271,8 +313,48 @@ void Biped::step()
             }
         if (p_.penalty)
             apply_ground_forces();
+        apply_forces();
         world_->Step(h, p_.velocity_iterations, p_.position_iterations);
     }
+    forces_.clear();
+}
+
+LinkState Biped::link_state(int i) const
+{
+    const b2Body *b = link(i);
+    const double S = p_.scale;
+    const b2Vec2 x = b->GetPosition(), v = b->GetLinearVelocity();
+    return LinkState{x.x / S, x.y / S, b->GetAngle(), v.x / S, v.y / S, b->GetAngularVelocity()};
+}
+
+void Biped::set_link_states(const std::array<LinkState, kLinks> &s)
+{
+    const double S = p_.scale;
+    for (int i = 0; i < kLinks; ++i)
+    {
+        b2Body *b = link(i);
+        const LinkState &l = s[static_cast<size_t>(i)];
+        b->SetTransform(b2Vec2(static_cast<float>(l.x * S), static_cast<float>(l.y * S)),
+                        static_cast<float>(l.angle));
+        b->SetLinearVelocity(b2Vec2(static_cast<float>(l.vx * S), static_cast<float>(l.vy * S)));
+        b->SetAngularVelocity(static_cast<float>(l.omega));
+    }
+    // a zero step runs the collision pass only (b2World::Step solves only for dt > 0), so
+    // the contacts read at once are those of the new posture
+    world_->Step(0.0f, p_.velocity_iterations, p_.position_iterations);
+}
+
+double Biped::link_angle(int i) const
+{
+    return link(i)->GetAngle();
+}
+
+std::array<double, 2> Biped::link_point(int i, double x, double y) const
+{
+    const double S = p_.scale;
+    const b2Vec2 w =
+        link(i)->GetWorldPoint(b2Vec2(static_cast<float>(x * S), static_cast<float>(y * S)));
+    return {w.x / S, w.y / S};
 }
 
 double Biped::foot_penetration(int leg) const
@@ -416,9 +498,7 @@ double Biped::momentum_x() const
 
 void Biped::link_mass(int i, double *m, double *I_com, double *c) const
 {
-    const b2Body *b =
-        i == 0 ? torso_
-               : (i == 1 ? thigh_[0] : (i == 2 ? shank_[0] : (i == 3 ? thigh_[1] : shank_[1])));
+    const b2Body *b = link(i);
     const double S = p_.scale;
     const b2Vec2 lc = b->GetLocalCenter();
     *m = b->GetMass();

@@ -74,6 +74,20 @@ struct BipedParams
 double ground_begin();
 double ground_end();
 
+/// Links in the order of link_mass and cpg_sim_body: torso, L thigh, L shank, R thigh, R shank.
+constexpr int kLinks = 5;
+
+/// One link's rigid-body state, SI: the body origin (the proximal joint; torso: the hip),
+/// the body angle, and the velocity of its centre of mass (Box2D's own variables, so a
+/// state read and set back is the same bit for bit).
+struct LinkState
+{
+    double x, y;   ///< body origin [m]
+    double angle;  ///< [rad]
+    double vx, vy; ///< centre-of-mass velocity [m/s]
+    double omega;  ///< [rad/s]
+};
+
 /// Joint order as cpg_joint: L hip, L knee, R hip, R knee. Leg order L, R.
 class Biped
 {
@@ -88,10 +102,22 @@ class Biped
 
     /// Set the joint torques for the next step (robot convention) [N m].
     void set_torques(const std::array<double, 4> &tau);
-    /// A horizontal impulse on the torso centre, + forward [N s].
-    void push(double impulse);
-    /// One step of dt: `substeps` Box2D steps (penalty forces before each).
+    /// An impulse (jx, jy) [N s] on link i (kLinks order) at once, at its centre of mass
+    /// (local == nullptr) or at the point local (x, y) of its body frame [m].
+    void apply_impulse(int i, double jx, double jy, const double *local);
+    /// A force (fx, fy) [N] on link i held during the next step() (every substep), at its
+    /// centre of mass (local == nullptr) or at a point of its body frame [m].
+    void apply_force(int i, double fx, double fy, const double *local);
+    /// One step of dt: `substeps` Box2D steps (penalty and applied forces before each).
     void step();
+    LinkState link_state(int i) const;
+    /// Place every link (no check here: Walker::set_state validates) and bring the contact
+    /// lists up to date with a Box2D step of zero length (collision only, no integration).
+    void set_link_states(const std::array<LinkState, kLinks> &s);
+    /// Body angle of link i [rad].
+    double link_angle(int i) const;
+    /// World position of the point local (x, y) of link i's body frame [m].
+    std::array<double, 2> link_point(int i, double x, double y) const;
     /// Penetration of the foot circle into the ground (> 0 in contact) [m].
     double foot_penetration(int leg) const;
     /// Largest penalty normal force of either foot over the last step() [N].
@@ -132,6 +158,13 @@ class Biped
     }
 
   private:
+    struct Force
+    {
+        b2Body *body;
+        b2Vec2 f, point; ///< world units
+        bool centre;
+    };
+    b2Body *link(int i) const;
     b2Body *make_link(b2Vec2 origin_m, double half_w, double len, bool foot, b2Fixture **foot_fx);
     void set_mass(b2Body *b, double m, double I_com, double c);
 
@@ -144,7 +177,9 @@ class Biped
     std::array<b2RevoluteJoint *, 4> joint_{};
     std::array<double, 4> tau_{};
     double fn_peak_ = 0.0;
+    std::vector<Force> forces_; ///< applied during the next step()
     void apply_ground_forces();
+    void apply_forces();
 };
 
 } // namespace cpgsim

@@ -4,6 +4,8 @@
 #include "walker.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <new>
@@ -31,6 +33,36 @@ struct cpg_sim
 
 namespace
 {
+constexpr double kMaxImpulse = 100.0; // [N s]: 51 m/s on the 1.96 kg robot
+constexpr double kMaxForce = 1e4;     // [N]
+constexpr double kMaxPoint = 1.0;     // [m] from the body origin (the links are <= 0.4 m)
+
+// Torques of an outside controller: 4 finite values, a tick count the walk can take.
+bool torques_ok(const cpg_sim *sim, const double *tau, size_t n_tau, long n,
+                std::array<double, 4> *out)
+{
+    if (sim == nullptr || tau == nullptr || n_tau != 4 || n < 0 || n > cpgsim::kMaxTicks)
+        return false;
+    for (size_t j = 0; j < 4; ++j)
+    {
+        if (!std::isfinite(tau[j]))
+            return false;
+        (*out)[j] = tau[j];
+    }
+    return true;
+}
+
+// An impulse or force: a link, a finite vector of at most vmax, a finite point within 1 m.
+bool push_ok(int body, const double *v, double vmax, const double *point)
+{
+    if (body < 0 || body >= CPG_SIM_BODY_COUNT || v == nullptr)
+        return false;
+    if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::hypot(v[0], v[1]) <= vmax))
+        return false;
+    return point == nullptr || (std::isfinite(point[0]) && std::isfinite(point[1]) &&
+                                std::hypot(point[0], point[1]) <= kMaxPoint);
+}
+
 void set_err(char *err, size_t len, const char *msg)
 {
     if (err != nullptr && len > 0)
@@ -201,6 +233,91 @@ extern "C"
     {
         if (sim != nullptr && out != nullptr)
             sim->w.state(out);
+    }
+
+    int cpg_sim_control(cpg_sim *sim, double *tau, size_t n_tau)
+    {
+        if (sim == nullptr || tau == nullptr || n_tau != 4)
+            return CPG_SIM_ERR_ARG;
+        std::array<double, 4> t{};
+        const int rc = sim->w.control(&t);
+        if (rc == CPG_SIM_OK)
+            std::copy(t.begin(), t.end(), tau);
+        return rc;
+    }
+
+    int cpg_sim_step_torques(cpg_sim *sim, const double *tau, size_t n_tau, long n)
+    {
+        std::array<double, 4> t{};
+        if (!torques_ok(sim, tau, n_tau, n, &t))
+            return CPG_SIM_ERR_ARG;
+        return sim->w.step_torques(t, n, false);
+    }
+
+    int cpg_sim_step_residual(cpg_sim *sim, const double *residual, size_t n_res, long n)
+    {
+        std::array<double, 4> t{};
+        if (!torques_ok(sim, residual, n_res, n, &t))
+            return CPG_SIM_ERR_ARG;
+        return sim->w.step_torques(t, n, true);
+    }
+
+    int cpg_sim_modulate(cpg_sim *sim, double omega_hat, double r0, double y_m_hip, double y_m_knee)
+    {
+        if (sim == nullptr)
+            return CPG_SIM_ERR_ARG;
+        return sim->w.modulate(omega_hat, r0, y_m_hip, y_m_knee);
+    }
+
+    int cpg_sim_pattern_params(const cpg_sim *sim, double *out, size_t n_out)
+    {
+        if (sim == nullptr || out == nullptr || n_out != 3)
+            return CPG_SIM_ERR_ARG;
+        const std::array<double, 3> p = sim->w.pattern_params();
+        std::copy(p.begin(), p.end(), out);
+        return CPG_SIM_OK;
+    }
+
+    int cpg_sim_get_full_state(const cpg_sim *sim, cpg_sim_full_state *out)
+    {
+        if (sim == nullptr || out == nullptr)
+            return CPG_SIM_ERR_ARG;
+        sim->w.full_state(out);
+        return CPG_SIM_OK;
+    }
+
+    int cpg_sim_set_full_state(cpg_sim *sim, const cpg_sim_full_state *st, char *err,
+                               size_t err_len)
+    {
+        set_err(err, err_len, "");
+        if (sim == nullptr || st == nullptr)
+        {
+            set_err(err, err_len, "NULL argument");
+            return CPG_SIM_ERR_ARG;
+        }
+        const std::string bad = sim->w.set_state(*st);
+        if (!bad.empty())
+        {
+            set_err(err, err_len, bad.c_str());
+            return CPG_SIM_ERR_ARG;
+        }
+        return sim->w.fell() ? CPG_SIM_FELL : CPG_SIM_OK;
+    }
+
+    int cpg_sim_apply_impulse(cpg_sim *sim, int body, const double *j, const double *point)
+    {
+        if (sim == nullptr || !push_ok(body, j, kMaxImpulse, point))
+            return CPG_SIM_ERR_ARG;
+        sim->w.apply_impulse(body, j[0], j[1], point);
+        return CPG_SIM_OK;
+    }
+
+    int cpg_sim_apply_force(cpg_sim *sim, int body, const double *f, const double *point)
+    {
+        if (sim == nullptr || !push_ok(body, f, kMaxForce, point))
+            return CPG_SIM_ERR_ARG;
+        sim->w.apply_force(body, f[0], f[1], point);
+        return CPG_SIM_OK;
     }
 
     size_t cpg_sim_log_rows(const cpg_sim *sim)

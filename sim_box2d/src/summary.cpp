@@ -99,6 +99,12 @@ std::string Walker::disturbances_json() const
          ", \"chatter_legs\": " + legs(sensors_->chatter()) +
          ", \"stuck_times_s\": " + times(sensors_->stuck()) +
          ", \"stuck_legs\": " + legs(sensors_->stuck()) + "},\n";
+    o += "  \"external_impulses\": [";
+    for (size_t i = 0; i < impulses_.size(); ++i)
+        o += std::string(i ? ", " : "") + "{\"t_s\": " + json_number(impulses_[i].t) +
+             ", \"body\": " + std::to_string(impulses_[i].body) + ", \"impulse_Ns\": [" +
+             json_number(impulses_[i].jx) + ", " + json_number(impulses_[i].jy) + "]}";
+    o += "],\n  \"external_force_ticks\": " + std::to_string(force_ticks_) + ",\n";
     return o;
 }
 

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -123,6 +124,7 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
     init_controller();
     omega_hat_ = cfg.omega0;
     mode_ = ctl_.mode;
+    phi_ = {D(ctl_.gait.osc[CPG_JOINT_L_HIP].phi), D(ctl_.gait.osc[CPG_JOINT_R_HIP].phi)};
     x0_ = biped_->hip_x();
     log_ = std::make_unique<Log>(cfg.log != 0, cfg.log_path ? cfg.log_path : "");
 }
@@ -170,35 +172,99 @@ int Walker::step(long n)
     return rc;
 }
 
-// One 1 ms tick: sensors -> libcpg -> torques, metrics and log -> Box2D step -> fall test.
+int Walker::step_torques(const std::array<double, 4> &tau, long n, bool residual)
+{
+    if (n < 0 || n > kMaxTicks - tick_)
+        return CPG_SIM_ERR_ARG;
+    if (residual && cpg_error_ != 0)
+        return CPG_SIM_ERR_CPG;
+    if (fell_)
+        return CPG_SIM_FELL;
+    const auto w0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    int rc = CPG_SIM_OK;
+    for (long i = 0; i < n && rc == CPG_SIM_OK; ++i)
+    {
+        if (!residual)
+        {
+            rc = advance(tau);
+            continue;
+        }
+        std::array<double, 4> t;
+        rc = control(&t);
+        if (rc != CPG_SIM_OK)
+            break;
+        for (size_t j = 0; j < 4; ++j)
+            if (tau[j] != 0.0) // adding +0 would turn a -0 torque into +0 in the log
+                t[j] += tau[j];
+        rc = advance(t);
+    }
+    wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    cpu_s_ += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    return rc;
+}
+
+// One 1 ms tick of the walk: libcpg's controller, then the plant with its torques.
 int Walker::tick()
+{
+    std::array<double, 4> tau;
+    const int rc = control(&tau);
+    return rc != CPG_SIM_OK ? rc : advance(tau);
+}
+
+// Sensors -> libcpg -> torques (clamped), kept for the plant's next tick.
+int Walker::control(std::array<double, 4> *tau)
+{
+    if (cpg_error_ != 0)
+        return CPG_SIM_ERR_CPG;
+    if (fell_)
+        return CPG_SIM_FELL;
+    if (!pending_)
+    {
+        const auto q = biped_->joint_angles();
+        const auto qd = biped_->joint_speeds();
+        const auto c = biped_->foot_contacts();
+        const std::array<bool, 2> contact = {c[0], c[1]};
+        // the controller reads the sensors (offset, noise, faults); the log and metrics the
+        // truth
+        std::array<double, 4> q_read, qd_read;
+        sensors_->joints(q, qd, &q_read, &qd_read);
+        const std::array<bool, 2> switches = sensors_->contacts(tick_, contact);
+        cpg_sensors sn;
+        for (size_t j = 0; j < 4; ++j)
+        {
+            sn.q[j] = S(q_read[j]);
+            sn.qd[j] = S(qd_read[j]);
+        }
+        sn.contact[0] = switches[0];
+        sn.contact[1] = switches[1];
+        const cpg_status s = cpg_controller_tick(&ctl_, &sn, S(cfg_.dt), &pending_out_);
+        if (s != CPG_OK)
+        {
+            cpg_error_ = s;
+            return CPG_SIM_ERR_CPG;
+        }
+        for (size_t j = 0; j < 4; ++j)
+            pending_tau_[j] =
+                std::max(-cfg_.tau_max, std::min(cfg_.tau_max, D(pending_out_.torque[j])));
+        pending_ = true;
+        ++cpg_ticks_;
+    }
+    *tau = pending_tau_;
+    return CPG_SIM_OK;
+}
+
+// One tick of the plant: metrics and log of the state before it -> Box2D step -> fall test.
+int Walker::advance(const std::array<double, 4> &tau)
 {
     const auto q = biped_->joint_angles();
     const auto qd = biped_->joint_speeds();
     const auto c = biped_->foot_contacts();
     const std::array<bool, 2> contact = {c[0], c[1]};
-    // the controller reads the sensors (offset, noise, faults); the log and metrics the truth
-    std::array<double, 4> q_read, qd_read;
-    sensors_->joints(q, qd, &q_read, &qd_read);
-    const std::array<bool, 2> switches = sensors_->contacts(tick_, contact);
-    cpg_sensors sn;
-    for (size_t j = 0; j < 4; ++j)
-    {
-        sn.q[j] = S(q_read[j]);
-        sn.qd[j] = S(qd_read[j]);
-    }
-    sn.contact[0] = switches[0];
-    sn.contact[1] = switches[1];
-    cpg_output out;
-    const cpg_status s = cpg_controller_tick(&ctl_, &sn, S(cfg_.dt), &out);
-    if (s != CPG_OK)
-    {
-        cpg_error_ = s;
-        return CPG_SIM_ERR_CPG;
-    }
-    record(out, qd, contact);
-    if (out.heel_strike != CPG_LEG_NONE)
-        heel_strike(out);
+    const cpg_output *out = pending_ ? &pending_out_ : nullptr;
+    record(tau, out, qd, contact);
+    if (out != nullptr && out->heel_strike != CPG_LEG_NONE)
+        heel_strike(*out);
     if (log_->wanted())
         log_row(out, q, qd, contact);
     if (tick_ % 100 == 0)
@@ -212,6 +278,9 @@ int Walker::tick()
     if (terrain_reached_t_ < 0.0 && !terrain_->flat() &&
         std::max(biped_->foot_x(0), biped_->foot_x(1)) >= cfg_.terrain_at)
         terrain_reached_t_ = static_cast<double>(tick_) * cfg_.dt;
+    pending_ = false;
+    force_ticks_ += forced_ ? 1 : 0;
+    forced_ = false;
     biped_->set_torques(tau_);
     biped_->step();
     ++tick_;
@@ -219,17 +288,21 @@ int Walker::tick()
     return fell_ ? CPG_SIM_FELL : CPG_SIM_OK;
 }
 
-// The tick's torques (clamped again, so a def change cannot exceed the limit), their
-// statistics, and the stance foot's slip.
-void Walker::record(const cpg_output &out, const std::array<double, 4> &qd,
-                    const std::array<bool, 2> &contact)
+// The tick's torques (clamped: an outside controller's, or again libcpg's, so a def change
+// cannot exceed the limit), their statistics, and the stance foot's slip.
+void Walker::record(const std::array<double, 4> &tau, const cpg_output *out,
+                    const std::array<double, 4> &qd, const std::array<bool, 2> &contact)
 {
     for (size_t j = 0; j < 4; ++j)
-        tau_[j] = std::max(-cfg_.tau_max, std::min(cfg_.tau_max, D(out.torque[j])));
+        tau_[j] = std::max(-cfg_.tau_max, std::min(cfg_.tau_max, tau[j]));
     torques_.add(tau_, qd, cfg_.tau_max, cfg_.dt);
     late_.add(tick_, std::fabs(tau_[1]), std::fabs(tau_[3]));
-    omega_hat_ = D(out.omega_hat);
-    mode_ = out.mode;
+    if (out != nullptr)
+    {
+        omega_hat_ = D(out->omega_hat);
+        mode_ = out->mode;
+        phi_ = {D(out->phi[CPG_JOINT_L_HIP]), D(out->phi[CPG_JOINT_R_HIP])};
+    }
     if (stance_ >= 0)
         slip_.add(contact[static_cast<size_t>(stance_)],
                   biped_->foot_x(stance_) + bp_.foot_radius * biped_->shank_angle(stance_));
@@ -254,10 +327,16 @@ void Walker::heel_strike(const cpg_output &out)
     slip_.start_step();
 }
 
-void Walker::log_row(const cpg_output &out, const std::array<double, 4> &q,
+void Walker::log_row(const cpg_output *o, const std::array<double, 4> &q,
                      const std::array<double, 4> &qd, const std::array<bool, 2> &contact)
 {
     const Biped &b = *biped_;
+    // without a controller tick this tick (an outside controller's torques) its columns are
+    // NaN, its heel strike none and its mode -1
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const cpg_output none{};
+    const cpg_output &out = o != nullptr ? *o : none;
+    auto C = [o, nan](cpg_scalar v) { return o != nullptr ? D(v) : nan; };
     const double row[] = {
         static_cast<double>(tick_) * cfg_.dt,
         q[0],
@@ -268,25 +347,25 @@ void Walker::log_row(const cpg_output &out, const std::array<double, 4> &q,
         qd[1],
         qd[2],
         qd[3],
-        D(out.q_des[0]),
-        D(out.q_des[1]),
-        D(out.q_des[2]),
-        D(out.q_des[3]),
-        D(out.qd_des[0]),
-        D(out.qd_des[1]),
-        D(out.qd_des[2]),
-        D(out.qd_des[3]),
+        C(out.q_des[0]),
+        C(out.q_des[1]),
+        C(out.q_des[2]),
+        C(out.q_des[3]),
+        C(out.qd_des[0]),
+        C(out.qd_des[1]),
+        C(out.qd_des[2]),
+        C(out.qd_des[3]),
         tau_[0],
         tau_[1],
         tau_[2],
         tau_[3],
-        D(out.phi[0]),
-        D(out.phi[2]),
-        omega_hat_,
+        C(out.phi[0]),
+        C(out.phi[2]),
+        o != nullptr ? omega_hat_ : nan,
         contact[0] ? 1.0 : 0.0,
         contact[1] ? 1.0 : 0.0,
-        static_cast<double>(out.heel_strike),
-        static_cast<double>(out.mode),
+        o != nullptr ? static_cast<double>(out.heel_strike) : static_cast<double>(CPG_LEG_NONE),
+        o != nullptr ? static_cast<double>(out.mode) : -1.0,
         b.hip_x(),
         b.hip_y(),
         b.hip_vx(),
@@ -335,11 +414,16 @@ std::vector<double> Walker::pattern(size_t n) const
 }
 
 // The push, once: at push_time, or at the first crossing of push_phase by push_leg's CPG
-// phase after it (a wrap 2 pi -> 0 crosses; a phase reset backwards does not).
-void Walker::push(const cpg_output &out)
+// phase after it (a wrap 2 pi -> 0 crosses; a phase reset backwards does not). A phase
+// push waits for ticks of the controller (out); the impulse goes through the same call as
+// cpg_sim_apply_impulse.
+void Walker::push(const cpg_output *out)
 {
+    if (out == nullptr && cfg_.push_phase >= 0.0)
+        return;
     const double t = static_cast<double>(tick_) * cfg_.dt;
-    const double phi = D(out.phi[cfg_.push_leg == CPG_LEG_LEFT ? 0 : 2]);
+    const double phi = out != nullptr ? D(out->phi[cfg_.push_leg == CPG_LEG_LEFT ? 0 : 2])
+                                      : std::numeric_limits<double>::quiet_NaN();
     const double prev = phi_prev_;
     phi_prev_ = phi;
     if (push_t_ >= 0.0 || t + 0.5 * cfg_.dt < cfg_.push_time)
@@ -355,7 +439,7 @@ void Walker::push(const cpg_output &out)
     }
     else if (cfg_.push_phase >= 0.0)
         return;
-    biped_->push(cfg_.push_impulse);
+    biped_->apply_impulse(CPG_SIM_BODY_TORSO, cfg_.push_impulse, 0.0, nullptr);
     push_t_ = t;
     push_phi_ = phi;
 }
@@ -396,6 +480,131 @@ void Walker::state(cpg_sim_state *s) const
     s->steps = steps_;
     s->mode = mode_;
     s->fell = fell_;
+}
+
+int Walker::modulate(double omega_hat, double r0, double y_m_hip, double y_m_knee)
+{
+    if (!(std::isfinite(omega_hat) && std::isfinite(r0) && std::isfinite(y_m_hip) &&
+          std::isfinite(y_m_knee)))
+        return CPG_SIM_ERR_ARG;
+    // into copies through libcpg's own setters (they check the ranges), committed together
+    cpg_gait g = ctl_.gait;
+    std::array<cpg_dmp, CPG_JOINT_COUNT> d;
+    bool ok = cpg_gait_set_omega(&g, S(omega_hat)) == CPG_OK;
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        const bool hip = j == CPG_JOINT_L_HIP || j == CPG_JOINT_R_HIP;
+        d[static_cast<size_t>(j)] = ctl_.dmp[j];
+        ok = ok && cpg_osc_set_r0(&g.osc[j], S(r0)) == CPG_OK;
+        ok = ok &&
+             cpg_dmp_set_offset(&d[static_cast<size_t>(j)], S(hip ? y_m_hip : y_m_knee)) == CPG_OK;
+    }
+    if (!ok)
+        return CPG_SIM_ERR_ARG;
+    ctl_.gait = g;
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        ctl_.dmp[j] = d[static_cast<size_t>(j)];
+    omega_hat_ = D(ctl_.gait.omega_hat);
+    return CPG_SIM_OK;
+}
+
+std::array<double, 3> Walker::pattern_params() const
+{
+    return {cfg_.r0, cfg_.y_m_hip, cfg_.y_m_knee};
+}
+
+void Walker::full_state(cpg_sim_full_state *s) const
+{
+    s->t = static_cast<double>(tick_) * cfg_.dt;
+    for (int i = 0; i < kLinks; ++i)
+    {
+        const LinkState l = biped_->link_state(i);
+        s->body[i] = cpg_sim_body_state{l.x, l.y, l.angle, l.vx, l.vy, l.omega};
+    }
+    const auto q = biped_->joint_angles();
+    const auto qd = biped_->joint_speeds();
+    const auto c = biped_->foot_contacts();
+    for (size_t j = 0; j < 4; ++j)
+    {
+        s->q[j] = q[j];
+        s->qd[j] = qd[j];
+        s->torque[j] = tau_[j];
+    }
+    s->contact[0] = c[0];
+    s->contact[1] = c[1];
+    s->hip_height = biped_->hip_y() - terrain_->height(biped_->hip_x());
+    for (int leg = 0; leg < 2; ++leg)
+    {
+        s->foot[2 * leg] = biped_->foot_x(leg);
+        s->foot[2 * leg + 1] = biped_->foot_y(leg);
+    }
+    s->phi[0] = phi_[0];
+    s->phi[1] = phi_[1];
+    s->omega_hat = omega_hat_;
+    s->cpg_ticks = static_cast<int>(std::min<long>(cpg_ticks_, 2147483647L));
+    s->fell = fell_;
+}
+
+std::string Walker::set_state(const cpg_sim_full_state &s)
+{
+    constexpr double kJoinTol = 0.002, kLimitTol = 0.05, kVmax = 100.0, kWmax = 1000.0;
+    constexpr double kYmax = 10.0;
+    std::array<LinkState, kLinks> ls;
+    const char *names[kLinks] = {"torso", "l_thigh", "l_shank", "r_thigh", "r_shank"};
+    for (int i = 0; i < kLinks; ++i)
+    {
+        const cpg_sim_body_state &b = s.body[i];
+        const std::string n = std::string("body[") + std::to_string(i) + "] (" + names[i] + ")";
+        if (!(std::isfinite(b.x) && std::isfinite(b.y) && std::isfinite(b.angle) &&
+              std::isfinite(b.vx) && std::isfinite(b.vy) && std::isfinite(b.omega)))
+            return n + ": every value must be finite";
+        if (!(b.x >= ground_begin() && b.x <= ground_end() && std::fabs(b.y) <= kYmax))
+            return n + ": x must be within the ground [" + json_number(ground_begin()) + ", " +
+                   json_number(ground_end()) + "] m and |y| <= 10 m";
+        if (!(std::hypot(b.vx, b.vy) <= kVmax && std::fabs(b.omega) <= kWmax))
+            return n + ": speed must be <= 100 m/s and |omega| <= 1000 rad/s";
+        ls[static_cast<size_t>(i)] = LinkState{b.x, b.y, b.angle, b.vx, b.vy, b.omega};
+    }
+    if (cfg_.torso_locked &&
+        (std::fabs(s.body[0].angle - biped_->torso_angle()) > 1e-9 || s.body[0].omega != 0.0))
+        return "body[0] (torso): with the torso locked its angle must stay " +
+               json_number(biped_->torso_angle()) + " rad and its omega 0 rad/s";
+    for (int leg = 0; leg < 2; ++leg)
+    {
+        const cpg_sim_body_state &torso = s.body[0], &th = s.body[1 + 2 * leg],
+                                 &sh = s.body[2 + 2 * leg];
+        const std::string side = leg == 0 ? "left" : "right";
+        // the knee: the thigh's point l_thigh down its axis
+        const double kx = th.x + bp_.l_thigh * std::sin(th.angle);
+        const double ky = th.y - bp_.l_thigh * std::cos(th.angle);
+        if (std::hypot(th.x - torso.x, th.y - torso.y) > kJoinTol ||
+            std::hypot(sh.x - kx, sh.y - ky) > kJoinTol)
+            return side + " leg: the links must be joined (thigh origin at the torso's, shank "
+                          "origin at the thigh's knee, within 2 mm)";
+        const double qh = torso.angle - th.angle, qk = th.angle - sh.angle;
+        if (!(qh >= bp_.hip_lower - kLimitTol && qh <= bp_.hip_upper + kLimitTol &&
+              qk >= bp_.knee_lower - kLimitTol && qk <= bp_.knee_upper + kLimitTol))
+            return side + " leg: hip q " + json_number(qh) + " and knee q " + json_number(qk) +
+                   " rad must be within the joint limits (+-0.05 rad)";
+    }
+    biped_->set_link_states(ls);
+    fell_ = false;
+    fall_time_ = -1.0;
+    fall_reason_.clear();
+    check_fall();
+    return "";
+}
+
+void Walker::apply_impulse(int body, double jx, double jy, const double *point)
+{
+    biped_->apply_impulse(body, jx, jy, point);
+    impulses_.push_back(ExternalImpulse{static_cast<double>(tick_) * cfg_.dt, body, jx, jy});
+}
+
+void Walker::apply_force(int body, double fx, double fy, const double *point)
+{
+    biped_->apply_force(body, fx, fy, point);
+    forced_ = true;
 }
 
 } // namespace cpgsim

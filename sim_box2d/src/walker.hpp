@@ -40,6 +40,17 @@ struct StepEvent
     double knee_late_swing; ///< LateSwing::mean of the striking leg [N m]
 };
 
+/// An impulse applied through cpg_sim_apply_impulse.
+struct ExternalImpulse
+{
+    double t;      ///< [s]
+    int body;      ///< cpg_sim_body
+    double jx, jy; ///< [N s]
+};
+
+/// The plant (Biped, terrain, sensors, fall test, log and metrics) and libcpg's controller,
+/// its built-in client: step() is control() then advance() each tick, and an outside
+/// controller calls advance() through step_torques() / step_residual().
 class Walker
 {
   public:
@@ -48,6 +59,23 @@ class Walker
     /// Advance n ticks; returns CPG_SIM_OK, CPG_SIM_FELL, CPG_SIM_ERR_CPG or
     /// CPG_SIM_ERR_ARG (n < 0 or beyond kMaxTicks in total).
     int step(long n);
+    /// libcpg's torques for this tick, clamped (cpg_sim_control).
+    int control(std::array<double, 4> *tau);
+    /// n ticks of the plant at the torques tau (clamped), or at libcpg's plus tau when
+    /// residual (cpg_sim_step_torques, cpg_sim_step_residual).
+    int step_torques(const std::array<double, 4> &tau, long n, bool residual);
+    int modulate(double omega_hat, double r0, double y_m_hip, double y_m_knee);
+    std::array<double, 3> pattern_params() const; ///< r0, y_m hip, y_m knee as built
+    void full_state(cpg_sim_full_state *s) const;
+    /// "" and the state placed, or why it was refused (nothing changed).
+    std::string set_state(const cpg_sim_full_state &s);
+    bool fell() const
+    {
+        return fell_;
+    }
+    /// Checked by the C API (body, finite, magnitude).
+    void apply_impulse(int body, double jx, double jy, const double *point);
+    void apply_force(int body, double fx, double fy, const double *point);
     void state(cpg_sim_state *s) const;
     const std::vector<double> &log() const
     {
@@ -81,13 +109,14 @@ class Walker
   private:
     void init_controller();
     int tick();
-    void record(const cpg_output &out, const std::array<double, 4> &qd,
-                const std::array<bool, 2> &contact);
+    int advance(const std::array<double, 4> &tau);
+    void record(const std::array<double, 4> &tau, const cpg_output *out,
+                const std::array<double, 4> &qd, const std::array<bool, 2> &contact);
     void heel_strike(const cpg_output &out);
-    void log_row(const cpg_output &out, const std::array<double, 4> &q,
+    void log_row(const cpg_output *out, const std::array<double, 4> &q,
                  const std::array<double, 4> &qd, const std::array<bool, 2> &contact);
     void check_fall();
-    void push(const cpg_output &out);
+    void push(const cpg_output *out);
     std::string model_json() const;
     std::string disturbances_json() const;
     std::string robot_json() const;
@@ -128,6 +157,15 @@ class Walker
     std::vector<double> x_hist_; ///< hip x every 0.1 s, the last 10 s (speed_m_s)
     double wall_s_ = 0.0;
     double cpu_s_ = 0.0;
+    // the controller's output of this tick, until the plant steps (control, then advance)
+    bool pending_ = false;
+    cpg_output pending_out_{};
+    std::array<double, 4> pending_tau_{};
+    long cpg_ticks_ = 0;
+    std::array<double, 2> phi_{}; ///< L, R hip oscillator phase of the last controller tick
+    std::vector<ExternalImpulse> impulses_;
+    bool forced_ = false; ///< a force is held for the next tick
+    long force_ticks_ = 0;
 };
 
 } // namespace cpgsim

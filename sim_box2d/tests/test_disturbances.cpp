@@ -118,7 +118,7 @@ int test_push_momentum()
     cpgsim::Biped b(p, 0.1, 0.3);
     b.step();
     const double p0 = b.momentum_x();
-    b.push(0.37);
+    b.apply_impulse(0, 0.37, 0.0, nullptr);
     b.step();
     b.step();
     std::printf("  momentum %.6g -> %.6g N s after a 0.37 N s push\n", p0, b.momentum_x());
