@@ -36,16 +36,20 @@ if [ ! -x "$PY" ]; then
   echo "setup: creating the virtual environment $CPG_VENV ($BASE_PY)"
   run "$BASE_PY" -m venv "$CPG_VENV"
 fi
-PY_PKGS="cffi numpy matplotlib pytest hypothesis pillow setuptools wheel build"
+# gymnasium: the optional extra cpg.gym (tested in CI); Box2D and pygame: Gymnasium's
+# BipedalWalker-v3, which bench/gym_speed.py runs beside it
+PY_PKGS="cffi numpy matplotlib pytest hypothesis pillow setuptools wheel build gymnasium==1.4.0 \
+Box2D==2.3.10 pygame"
+PY_MODS="cffi numpy matplotlib pytest hypothesis PIL setuptools wheel build gymnasium Box2D pygame"
 need=""
-for m in cffi numpy matplotlib pytest hypothesis PIL setuptools wheel build; do
+for m in $PY_MODS; do
   "$PY" -c "import $m" >/dev/null 2>&1 || need=1
 done
 if [ -n "$need" ]; then
   echo "setup: installing Python packages into $CPG_VENV: $PY_PKGS"
   run "$PY" -m pip install -q --disable-pip-version-check $PY_PKGS
 fi
-for m in cffi numpy matplotlib pytest hypothesis PIL setuptools wheel build; do
+for m in $PY_MODS; do
   "$PY" -c "import $m" >/dev/null 2>&1 || { echo "setup: FAILED: $PY cannot import $m" >&2; exit 1; }
 done
 echo "setup: ok ($("$PY" --version), $CPG_VENV)"

@@ -304,16 +304,17 @@ class Sim:
         """Every link (``body``: (5, 6) in BODIES x BODY_FIELDS order, SI), the joints
         (``q`` [rad], ``qd`` [rad/s]), raw foot ``contact`` (2 bool), last ``torque`` [N m],
         ``hip_height`` above the ground under it [m], ``foot`` centres (L x, L y, R x, R y)
-        [m], the CPG's ``phi`` (L, R hip oscillators) [rad] and ``omega_hat`` [rad/s],
-        ``cpg_ticks``, ``fell`` and ``t`` [s]."""
+        [m], the CPG's ``phi`` (L, R hip oscillators) [rad] and ``omega_hat`` [rad/s], the
+        actuator ``energy`` so far [J], ``cpg_ticks``, ``fell`` and ``t`` [s]."""
         s = ffi.new("cpg_sim_full_state *")
         lib.cpg_sim_get_full_state(self._sim, s)
-        body = np.array([[getattr(s.body[i], f) for f in BODY_FIELDS] for i in range(5)])
+        body = np.frombuffer(ffi.buffer(s.body), dtype=np.float64).reshape(5, 6).copy()
         return {"t": s.t, "body": body, "q": np.array(list(s.q)), "qd": np.array(list(s.qd)),
                 "contact": np.array([bool(s.contact[0]), bool(s.contact[1])]),
                 "torque": np.array(list(s.torque)), "hip_height": s.hip_height,
                 "foot": np.array(list(s.foot)), "phi": np.array(list(s.phi)),
-                "omega_hat": s.omega_hat, "cpg_ticks": s.cpg_ticks, "fell": bool(s.fell)}
+                "omega_hat": s.omega_hat, "energy": s.energy, "cpg_ticks": s.cpg_ticks,
+                "fell": bool(s.fell)}
 
     def set_state(self, state: Any) -> bool:
         """Place every link: ``state`` is a full_state() dict (its ``body`` is used) or a
@@ -338,6 +339,11 @@ class Sim:
         if rc == lib.CPG_SIM_ERR_ARG:
             raise ValueError("state: " + ffi.string(err).decode(errors="replace"))
         return rc == lib.CPG_SIM_OK
+
+    def ground_height(self, x: Any) -> np.ndarray:
+        """Ground height at the positions x [m] (slope, step, rough ground as built) [m]."""
+        xs = np.atleast_1d(np.asarray(x, dtype=np.float64))
+        return np.array([lib.cpg_sim_ground_height(self._sim, float(v)) for v in xs])
 
     def _push(self, fn: Any, name: str, body: Any, v: Any, point: Any, vmax: float) -> None:
         i = _body(body)

@@ -189,6 +189,7 @@ extern "C"
         double foot[4];    ///< Foot centres L x, L y, R x, R y [m].
         double phi[2];     ///< CPG phase of the L and R hip oscillators, last tick [rad].
         double omega_hat;  ///< CPG frequency estimate [rad/s].
+        double energy;     ///< Actuator energy so far, sum of |tau qd| dt (summary energy_J) [J].
         int cpg_ticks;     ///< Ticks the CPG (libcpg controller) has run [-].
         int fell;          ///< 1 if fallen (the sim stops advancing).
     } cpg_sim_full_state;
@@ -253,6 +254,9 @@ extern "C"
     /// The nominal r0 [-] and offsets y_m hip, knee [rad] the controller was built with
     /// (3 values: r0, y_m_hip, y_m_knee).
     int cpg_sim_pattern_params(const cpg_sim *sim, double *out, size_t n_out);
+    /// Ground height at x (the slope, step or rough ground as built; 0 if flat or sim is
+    /// NULL) [m].
+    double cpg_sim_ground_height(const cpg_sim *sim, double x);
     /// The full state. @return CPG_SIM_OK or CPG_SIM_ERR_ARG (NULL).
     int cpg_sim_get_full_state(const cpg_sim *sim, cpg_sim_full_state *out);
     /// Place every link (st->body; the other fields are ignored) and re-run the fall test

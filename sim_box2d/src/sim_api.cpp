@@ -278,6 +278,11 @@ extern "C"
         return CPG_SIM_OK;
     }
 
+    double cpg_sim_ground_height(const cpg_sim *sim, double x)
+    {
+        return sim == nullptr || !std::isfinite(x) ? 0.0 : sim->w.ground_height(x);
+    }
+
     int cpg_sim_get_full_state(const cpg_sim *sim, cpg_sim_full_state *out)
     {
         if (sim == nullptr || out == nullptr)

@@ -541,6 +541,7 @@ void Walker::full_state(cpg_sim_full_state *s) const
     s->phi[0] = phi_[0];
     s->phi[1] = phi_[1];
     s->omega_hat = omega_hat_;
+    s->energy = torques_.energy();
     s->cpg_ticks = static_cast<int>(std::min<long>(cpg_ticks_, 2147483647L));
     s->fell = fell_;
 }

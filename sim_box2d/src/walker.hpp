@@ -69,6 +69,10 @@ class Walker
     void full_state(cpg_sim_full_state *s) const;
     /// "" and the state placed, or why it was refused (nothing changed).
     std::string set_state(const cpg_sim_full_state &s);
+    double ground_height(double x) const ///< [m]
+    {
+        return terrain_->height(x);
+    }
     bool fell() const
     {
         return fell_;
