@@ -14,6 +14,8 @@ import math
 import numpy as np
 import pytest
 
+import cpg
+
 from conftest import IN_SOURCE_TREE, REPO
 from cpg.data import bundled_path
 
@@ -49,6 +51,8 @@ def test_libcpg_fed_back_through_step_torques_is_the_native_walk():
     assert _summary(native) == _summary(plant)
 
 
+@pytest.mark.skipif(cpg.IS_FIXED_POINT, reason="the sim's libcpg is the float build; this "
+                    "cpg.Controller is Q16.16")
 def test_python_libcpg_controller_drives_the_plant_like_the_native_walk():
     # a separate client: cpg.Controller (libcpg compiled into cpg._cpg) reads the true
     # state, computes the torques and sends them; the sim's own controller never runs
