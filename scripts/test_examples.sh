@@ -4,7 +4,9 @@
 # installed in the venv, as scripts/test_python.sh leaves it):
 #  1. libcpg installed with `cmake --install` into a prefix; examples/c built against it
 #     with find_package(cpg), and again with pkg-config, and run;
-#  2. the Python examples, run from outside the repository, writing under build/examples.
+#  2. the Python examples (examples/python/*.py: gym_residual.py needs the gymnasium extra,
+#     which scripts/setup.sh installs), run from outside the repository, writing under
+#     build/examples.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/env.sh

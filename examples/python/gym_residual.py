@@ -73,6 +73,7 @@ def main() -> int:
     fig, ax = plt.subplots(figsize=(7, 4))
     for k, (name, eps) in enumerate(results.items()):
         ax.plot(range(len(eps)), [e["return"] for e in eps], "o-", label=name)
+    ax.set_xticks(range(args.episodes))
     ax.set(xlabel="episode (reset seed)", ylabel="return [-]",
            title=f"LibcpgBiped-v0 residual mode, {args.seconds:g} s episodes")
     ax.legend()

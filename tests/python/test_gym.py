@@ -129,6 +129,21 @@ def test_render_rgb_array_draws_the_robot():
     assert np.ptp(np.where(blue.any(axis=1))[0]) > 150
 
 
+def test_render_human_draws_into_a_matplotlib_figure(monkeypatch):
+    import matplotlib
+    matplotlib.use("Agg")  # no display needed: the window is a figure on the Agg canvas
+    import matplotlib.pyplot as plt
+    monkeypatch.setattr(plt, "pause", lambda s: None)
+    env = cpg.gym.LibcpgBipedEnv(render_mode="human")
+    env.reset(seed=0)
+    env.step(np.zeros(4))
+    assert env.render() is None
+    shown = env._im.get_array()
+    assert shown.shape == (300, 400, 3) and np.array_equal(shown, env._draw())
+    env.close()
+    assert env._fig is None
+
+
 def test_bad_input_is_refused():
     with pytest.raises(ValueError, match="action_mode"):
         cpg.gym.LibcpgBipedEnv(action_mode="position")
