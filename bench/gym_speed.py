@@ -4,10 +4,11 @@
     .venv/bin/python bench/gym_speed.py [--steps 2000] [--repeats 5] [--json FILE]
 
 For each environment and policy: `repeats` blocks of `steps` env steps (episodes reset
-inside the block when they end, the resets timed too), pinned to one CPU; prints the
-median env steps per wall second and simulated seconds per wall second (an env step is
-ticks_per_step x 1 ms here, 1/50 s in BipedalWalker-v3), the min-max over the blocks, and
-the target: every LibcpgBiped-v0 row at least as fast per simulated second as
+inside the block when they end, the resets timed too; both environments unwrapped, without
+gymnasium.make's checker wrappers; actions drawn before each block), pinned to one CPU;
+prints the median env steps per wall second and simulated seconds per wall second (an env
+step is ticks_per_step x 1 ms here, 1/50 s in BipedalWalker-v3), the min-max over the
+blocks, and the target: every LibcpgBiped-v0 row at least as fast per simulated second as
 BipedalWalker-v3 with random actions. Exits 1 when the target is missed; when
 BipedalWalker-v3 cannot be made (gymnasium[box2d] not installed) prints LibcpgBiped-v0 alone
 and says the comparison was not made (exit 0).

@@ -134,7 +134,7 @@ class LibcpgBipedEnv(gymnasium.Env):  # type: ignore[misc]
         n = 8 if self.modulate else 4
         self.action_space = spaces.Box(-1.0, 1.0, (n,), np.float32)
         self.observation_space = spaces.Box(OBS_LOW, OBS_HIGH, (len(OBS_NAMES),), np.float32)
-        self._episode: Dict[str, Any] = {}
+        self._episode: Dict[str, Any] = dict(self.sim_options)  # what self._sim was built with
         self._state: Dict[str, Any] = {}
         self._fig = None
 
@@ -159,7 +159,10 @@ class LibcpgBipedEnv(gymnasium.Env):  # type: ignore[misc]
               options: Optional[Dict[str, Any]] = None) -> Tuple[np.ndarray, Dict[str, Any]]:
         super().reset(seed=seed)
         opts = self._episode_options(options)
-        self._sim = sim.Sim(model=self.model, log=False, **opts)
+        if opts == self._episode:
+            self._sim.reset()  # the same settings: a new sim's state without rebuilding it
+        else:
+            self._sim = sim.Sim(model=self.model, log=False, **opts)
         self._episode = opts
         self._nominal = self._sim.pattern_params()
         self._state = self._sim.full_state()

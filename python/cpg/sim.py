@@ -234,6 +234,13 @@ class Sim:
             raise SimError(rc, msg)
         self._sim = ffi.gc(out[0], lib.cpg_sim_destroy)
 
+    def reset(self) -> None:
+        """Back to the state after construction (the robot standing as built, the controller
+        reset, time 0, log, events and summary cleared), without reading the model or
+        re-running the controller's pre-run: it then walks as a new Sim, bit for bit."""
+        if lib.cpg_sim_reset(self._sim) != lib.CPG_SIM_OK:  # pragma: no cover - no streaming
+            raise ValueError("reset: the log is streamed to a file")
+
     def run(self, seconds: float) -> bool:
         """Advance by a duration [s]. Returns False once the robot has fallen."""
         seconds = float(seconds)

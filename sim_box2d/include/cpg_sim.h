@@ -217,6 +217,12 @@ extern "C"
     /// @return CPG_SIM_OK or an error; err (may be NULL) receives the message.
     int cpg_sim_create(const cpg_sim_config *cfg, cpg_sim **out, char *err, size_t err_len);
     void cpg_sim_destroy(cpg_sim *sim);
+    /// Back to the state cpg_sim_create left (the robot standing as built, the controller
+    /// reset with cpg_controller_reset, time 0, log, events, summary and sensor noise streams
+    /// started over), without reading the model or re-running the controller's limit-cycle
+    /// pre-run: a reset sim walks as a new one, bit for bit. @return CPG_SIM_OK,
+    /// CPG_SIM_ERR_ARG (NULL, or the log is streamed to cfg.log_path).
+    int cpg_sim_reset(cpg_sim *sim);
     /// Advance n ticks. @return CPG_SIM_OK, CPG_SIM_FELL, CPG_SIM_ERR_CPG, or CPG_SIM_ERR_ARG
     /// (n < 0, or more than cpg_sim_max_ticks() in total).
     int cpg_sim_step(cpg_sim *sim, long n);

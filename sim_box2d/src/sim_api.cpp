@@ -204,6 +204,11 @@ extern "C"
         delete sim;
     }
 
+    int cpg_sim_reset(cpg_sim *sim)
+    {
+        return sim != nullptr && sim->w.reset() ? CPG_SIM_OK : CPG_SIM_ERR_ARG;
+    }
+
     int cpg_sim_step(cpg_sim *sim, long n)
     {
         if (sim == nullptr || n < 0)

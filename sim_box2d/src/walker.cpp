@@ -127,6 +127,51 @@ Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
     phi_ = {D(ctl_.gait.osc[CPG_JOINT_L_HIP].phi), D(ctl_.gait.osc[CPG_JOINT_R_HIP].phi)};
     x0_ = biped_->hip_x();
     log_ = std::make_unique<Log>(cfg.log != 0, cfg.log_path ? cfg.log_path : "");
+    streamed_ = cfg.log_path != nullptr && cfg.log_path[0] != '\0';
+}
+
+// What the constructor leaves, without reading the model again or re-running the
+// controller's limit-cycle pre-run (cpg_controller_reset: the post-init state): a new robot
+// in the posture built, new sensors (their random streams restart), every record cleared.
+bool Walker::reset()
+{
+    if (streamed_)
+        return false;
+    biped_ = std::make_unique<Biped>(bp_, posture_[0], posture_[1]);
+    sensors_ = std::make_unique<Sensors>(sensor_params(cfg_), cfg_.dt);
+    cpg_controller_reset(&ctl_);
+    omega_hat_ = cfg_.omega0;
+    mode_ = ctl_.mode;
+    phi_ = {D(ctl_.gait.osc[CPG_JOINT_L_HIP].phi), D(ctl_.gait.osc[CPG_JOINT_R_HIP].phi)};
+    x0_ = biped_->hip_x();
+    log_ = std::make_unique<Log>(cfg_.log != 0, "");
+    push_t_ = -1.0;
+    push_phi_ = 0.0;
+    phi_prev_ = 0.0;
+    terrain_reached_t_ = -1.0;
+    tick_ = 0;
+    fell_ = false;
+    fall_time_ = -1.0;
+    fall_reason_.clear();
+    cpg_error_ = 0;
+    tau_ = {};
+    torques_ = TorqueStats();
+    slip_ = SlipTracker();
+    late_ = LateSwing();
+    stance_ = -1;
+    steps_ = 0;
+    events_.clear();
+    x_hist_.clear();
+    wall_s_ = 0.0;
+    cpu_s_ = 0.0;
+    pending_ = false;
+    pending_out_ = cpg_output{};
+    pending_tau_ = {};
+    cpg_ticks_ = 0;
+    impulses_.clear();
+    forced_ = false;
+    force_ticks_ = 0;
+    return true;
 }
 
 void Walker::init_controller()

@@ -59,6 +59,8 @@ class Walker
     /// Advance n ticks; returns CPG_SIM_OK, CPG_SIM_FELL, CPG_SIM_ERR_CPG or
     /// CPG_SIM_ERR_ARG (n < 0 or beyond kMaxTicks in total).
     int step(long n);
+    /// Back to the state after construction (cpg_sim_reset); false if the log is streamed.
+    bool reset();
     /// libcpg's torques for this tick, clamped (cpg_sim_control).
     int control(std::array<double, 4> *tau);
     /// n ticks of the plant at the torques tau (clamped), or at libcpg's plus tau when
@@ -168,7 +170,8 @@ class Walker
     long cpg_ticks_ = 0;
     std::array<double, 2> phi_{}; ///< L, R hip oscillator phase of the last controller tick
     std::vector<ExternalImpulse> impulses_;
-    bool forced_ = false; ///< a force is held for the next tick
+    bool streamed_ = false; ///< the log streams to a file (no reset)
+    bool forced_ = false;   ///< a force is held for the next tick
     long force_ticks_ = 0;
 };
 

@@ -133,6 +133,32 @@ int test_refused_changes_nothing()
     return 0;
 }
 
+// A reset sim walks as a new one bit for bit, whatever it did before (a walk, a push, a
+// modulated pattern, a fall).
+int test_reset_is_a_new_sim()
+{
+    cpg_sim *a = make(), *b = make();
+    ENSURE(a && b);
+    ENSURE(cpg_sim_step(a, 2500) == CPG_SIM_OK);
+    const double j[2] = {-3.0, 1.0}, tau[4] = {3.0, -3.0, 3.0, 3.0};
+    ENSURE(cpg_sim_apply_impulse(a, CPG_SIM_BODY_TORSO, j, nullptr) == CPG_SIM_OK);
+    ENSURE(cpg_sim_modulate(a, 12.0, 0.4, 0.2, 0.1) == CPG_SIM_OK);
+    ENSURE(cpg_sim_step_torques(a, tau, 4, 2000) == CPG_SIM_FELL);
+    ENSURE(cpg_sim_reset(a) == CPG_SIM_OK);
+    ENSURE(cpg_sim_log_rows(a) == 0);
+    ENSURE(cpg_sim_step(a, kTicks) == CPG_SIM_OK);
+    ENSURE(cpg_sim_step(b, kTicks) == CPG_SIM_OK);
+    ENSURE(same_bits(log_of(a), log_of(b)));
+    cpg_sim_full_state sa, sb;
+    cpg_sim_get_full_state(a, &sa);
+    cpg_sim_get_full_state(b, &sb);
+    ENSURE(same_state(sa, sb));
+    ENSURE(cpg_sim_reset(nullptr) == CPG_SIM_ERR_ARG);
+    cpg_sim_destroy(a);
+    cpg_sim_destroy(b);
+    return 0;
+}
+
 // Lifted 0.3 m (set_full_state), nothing touches the ground: an impulse J on any link
 // changes the horizontal momentum sum m_i vx_i (Table I masses) by J, a force F held for
 // one tick by F dt.
@@ -190,6 +216,7 @@ int main(int argc, char **argv)
         {"control_fed_back_is_native", test_control_fed_back_is_native},
         {"refused_changes_nothing", test_refused_changes_nothing},
         {"impulse_in_the_air", test_impulse_in_the_air},
+        {"reset_is_a_new_sim", test_reset_is_a_new_sim},
     };
     return simtest::run(tests);
 }

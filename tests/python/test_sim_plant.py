@@ -166,6 +166,20 @@ def test_set_state_continues_exactly_and_resets_another_sim():
         assert c.full_state()["q"] == pytest.approx(q, abs=1e-3)
 
 
+def test_reset_walks_as_a_new_sim():
+    a = sim.Sim(model=MODEL, push_impulse=-1.0, push_time=0.5)
+    a.run(1.0)
+    a.apply_impulse("l_thigh", [0.5, 0.5], point=[0.0, -0.1])
+    a.step_torques([3.0, 3.0, -3.0, 3.0], 500)
+    a.reset()
+    assert len(a.log_array()) == 0 and a.full_state()["t"] == 0.0
+    a.run(3.0)
+    b = sim.Sim(model=MODEL, push_impulse=-1.0, push_time=0.5)
+    b.run(3.0)
+    assert np.array_equal(a.log_array(), b.log_array())
+    assert _summary(a) == _summary(b)
+
+
 def test_impulse_and_force_change_the_momentum_in_the_air():
     s = sim.Sim(model=MODEL, log=False)
     st = s.full_state()
