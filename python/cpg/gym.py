@@ -28,7 +28,8 @@ OBS_NAMES / OBS_UNITS / OBS_LOW / OBS_HIGH below: joint angles [rad] (hip +-2.05
 L, R (0 / 1), torso (hip) height above the ground under it [m] (-1..2), torso velocity
 forward and up [m/s] (+-10), the left hip oscillator's CPG phase [rad] (0..2 pi) and the
 CPG frequency estimate omega_hat [rad/s] (0..50). In torque mode the CPG's two values stay
-at their initial values.
+at their initial values. The contacts are the raw, true ones (no sensor faults); at reset
+they read 0 (Box2D finds contacts in its first step, as the sim's own controller sees it).
 
 **Reward** per step: ``progress_weight`` (10 /m) x forward hip travel [m] -
 ``energy_weight`` (1 /J) x actuator energy sum |tau qd| dt [J] - ``fall_penalty`` (10) on
@@ -59,7 +60,8 @@ spaces = require("gymnasium.spaces", "cpg.gym", "gymnasium", extra="gymnasium")
 
 from cpg import sim  # noqa: E402
 
-__all__ = ["LibcpgBipedEnv", "ENV_ID", "OBS_NAMES", "OBS_UNITS", "OBS_LOW", "OBS_HIGH"]
+__all__ = ["LibcpgBipedEnv", "ENV_ID", "OBS_NAMES", "OBS_UNITS", "OBS_LOW", "OBS_HIGH",
+           "RANDOMIZABLE", "register"]
 
 ENV_ID = "LibcpgBiped-v0"
 OBS_NAMES = ("q_lhip", "q_lknee", "q_rhip", "q_rknee", "qd_lhip", "qd_lknee", "qd_rhip",
