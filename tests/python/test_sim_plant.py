@@ -13,6 +13,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as hst
 
 import cpg
 
@@ -288,3 +290,20 @@ def test_bad_states_are_refused_with_nothing_changed():
         with pytest.raises(ValueError, match=why):
             s.apply_impulse(body, vec, point)
     assert s.summary()["external_impulses"] == []
+
+
+@settings(max_examples=40, deadline=None)
+@given(hst.lists(hst.floats(allow_nan=True, allow_infinity=True, width=64), min_size=4,
+                max_size=4))
+def test_any_torques_are_clamped_or_refused(tau):
+    # every finite torque is applied clamped to +-tau_max (3 N m); anything else is refused
+    # before a tick runs
+    s = sim.Sim(model=MODEL, log=False)
+    if all(math.isfinite(t) for t in tau):
+        s.step_torques(tau, 1)
+        assert s.full_state()["torque"].tolist() == np.clip(tau, -3.0, 3.0).tolist()
+        assert s.full_state()["t"] == pytest.approx(0.001)
+    else:
+        with pytest.raises(ValueError, match="tau"):
+            s.step_torques(tau, 1)
+        assert s.full_state()["t"] == 0.0
