@@ -8,7 +8,7 @@ inside the block when they end, the resets timed too; both environments unwrappe
 gymnasium.make's checker wrappers; actions drawn before each block), pinned to one CPU;
 prints the median env steps per wall second and simulated seconds per wall second (an env
 step is ticks_per_step x 1 ms here, 1/50 s in BipedalWalker-v3), the min-max over the
-blocks, and the target: every LibcpgBiped-v0 row at least as fast per simulated second as
+blocks, the episodes ended (resets) in them, what a reset of the sim costs, and the target: every LibcpgBiped-v0 row at least as fast per simulated second as
 BipedalWalker-v3 with random actions. Exits 1 when the target is missed; when
 BipedalWalker-v3 cannot be made (gymnasium[box2d] not installed) prints LibcpgBiped-v0 alone
 and says the comparison was not made (exit 0).
@@ -36,12 +36,12 @@ def _pin_one_core() -> str:
         return "not pinned"
 
 
-def _blocks(env, policy, steps: int, repeats: int, seed: int) -> list:
-    """Wall seconds of each block of `steps` env steps (resets included)."""
+def _blocks(env, policy, steps: int, repeats: int, seed: int) -> tuple:
+    """Wall seconds of each block of `steps` env steps (resets included), and the resets."""
     rng = np.random.default_rng(seed)
     env.reset(seed=seed)
     env.action_space.seed(seed)
-    out = []
+    out, resets = [], 0
     for _ in range(repeats):
         acts = [policy(rng) for _ in range(steps)]
         t0 = time.perf_counter()
@@ -49,8 +49,18 @@ def _blocks(env, policy, steps: int, repeats: int, seed: int) -> list:
             _, _, term, trunc, _ = env.step(a)
             if term or trunc:
                 env.reset()
+                resets += 1
         out.append(time.perf_counter() - t0)
-    return out
+    return out, resets
+
+
+def _median_ms(fn, n: int = 200) -> float:
+    ts = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return 1e3 * statistics.median(ts)
 
 
 def main(argv=None) -> int:
@@ -69,13 +79,14 @@ def main(argv=None) -> int:
 
     def run(name, env_id, kwargs, sim_dt, policy):
         env = gymnasium.make(env_id, **kwargs).unwrapped
-        walls = _blocks(env, policy, args.steps, args.repeats, seed=1)
+        walls, resets = _blocks(env, policy, args.steps, args.repeats, seed=1)
         env.close()
         sps = sorted(args.steps / w for w in walls)
         med = statistics.median(sps)
         rows.append({"env": name, "steps_per_s": med, "steps_per_s_min": sps[0],
                      "steps_per_s_max": sps[-1], "sim_dt_s": sim_dt,
-                     "sim_s_per_wall_s": med * sim_dt})
+                     "sim_s_per_wall_s": med * sim_dt,
+                     "resets": resets})
 
     zero4 = np.zeros(4, dtype=np.float32)
     rand4 = lambda rng: rng.uniform(-1, 1, 4).astype(np.float32)  # noqa: E731
@@ -98,14 +109,23 @@ def main(argv=None) -> int:
     print("gym_speed: %d blocks of %d env steps per row, median (min-max), one core (%s), "
           "Python %s, gymnasium %s" % (args.repeats, args.steps, where,
                                        sys.version.split()[0], gymnasium.__version__))
-    print("| environment | env step [s] | env steps/s | simulated s per wall s |")
-    print("|---|---|---|---|")
+    print("| environment | env step [s] | env steps/s | simulated s per wall s | "
+          "resets in the blocks |")
+    print("|---|---|---|---|---|")
     for r in rows:
-        print("| %s | %g | %.0f (%.0f-%.0f) | %.1f |" % (
+        print("| %s | %g | %.0f (%.0f-%.0f) | %.1f | %d |" % (
             r["env"], r["sim_dt_s"], r["steps_per_s"], r["steps_per_s_min"],
-            r["steps_per_s_max"], r["sim_s_per_wall_s"]))
+            r["steps_per_s_max"], r["sim_s_per_wall_s"], r["resets"]))
+    # what a reset costs: a new sim (model read, controller pre-run) or cpg_sim_reset
+    from cpg import sim
+    s = sim.Sim(log=False)
+    reset_ms = {"new_sim_ms": _median_ms(lambda: sim.Sim(log=False)),
+                "sim_reset_ms": _median_ms(s.reset)}
+    print("reset: a new cpg.sim.Sim %.3f ms, Sim.reset (what the env does when the episode's "
+          "settings repeat) %.3f ms (medians of 200)" % (reset_ms["new_sim_ms"],
+                                                          reset_ms["sim_reset_ms"]))
     result = {"schema_version": 1, "steps_per_block": args.steps, "repeats": args.repeats,
-              "rows": rows}
+              "rows": rows, "reset": reset_ms}
     rc = 0
     if have_bw:
         ref = rows[-1]["sim_s_per_wall_s"]
