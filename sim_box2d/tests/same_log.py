@@ -5,9 +5,11 @@
 
 Runs the binary for each case below (8 s), hashes the streamed log CSV (every float the
 sim holds, at 9 significant digits) and the summary (timings and the model's path left
-out), and compares with the SHA-256s recorded from the binary of main before the API was
-added (commit fcd523f, where libcpg's controller stepped Box2D directly). Exit 1 on any
-difference; --print prints the hashes instead (how they were recorded).
+out), and compares with the SHA-256s recorded from the binary of main without the API
+(commit d1ea1f7, where libcpg's controller stepped Box2D directly; the same hashes as this
+branch's binary). Exit 1 on any difference; --print prints the hashes instead (how they were
+recorded). A change of libcpg's numerics on purpose changes the walks: then record the hashes
+again from the binary of the main that has it, before the plant is touched.
 """
 import hashlib
 import json
@@ -18,24 +20,24 @@ import tempfile
 
 # case -> (options, log sha256, summary sha256)
 CASES = {
-    "default": ([], "9298774c454554e692a0af6a4b2e5afbd22ddbf874e9f66af92a2e140fc55125",
-                "4703c641d1567d83f5c49ec1a4fe3c6856b9e207e120469ff3077d5e2e770ce5"),
+    "default": ([], "a44247c8bbac5ad8ab0df5dd36f454089a6d090d41b2cbba1d37d43b84c53251",
+                "facbfb3a3bf6053f0c671f6367206b8843ab4884e77975ba5e2c668b83121671"),
     "push": (["--push", "1.0", "--push-time", "3", "--push-phase", "1.0"],
-             "c51f24a91c963c98c11ea44a310571deb3e501ecd31491ef5ce049137434060b", "a60422e8d055840a4a276b5b600b981490941814b94a8959b142d206e201edf5"),
+             "28b11167d540bbe0324425d40bbdc77863537ccb031aa4cfc7413fb8d160b66c", "b3fbeda59f491306c5d32b47b4eeb0ea2aa0926c6731e1c3d28675f29d400a3c"),
     "pushback": (["--push", "-2.0", "--push-time", "2.5"],
-                 "1b6a1a5466dfd4084099b2949b392cdc8369ebf0aa4927ebc8de8930c9d07c7f", "f36f911796530ccabb2a3f6ea35a1e30820cf103c10c30886e4b5d399c58d4d0"),
+                 "8cb257ef650613010d631de10421dcb57c68efd1a0c83a6c98b85cc35f5943df", "10772fa2a760a0e215b0b4310045e0b091bce1069d9f24161f6607cac0e6c638"),
     "penalty": (["--contact", "penalty"],
-                "a978ba76bb662f175cf790e322853491eb60248db4e76f9a503f9ffaf2de0e09", "92d08b18ec37a4a7364b1528a95328d0bb9316964d428d4e44aedef561ceb2ff"),
+                "141ae24e4ebb494a21d312c19109bd3318121e91e3183b802b7e8821a8cb2dd5", "9621f0d1420e18e6529e366f1c117495c9f14bbd7c92fc5d7de8ce1e2406cf1a"),
     "torque_free": (["--actuation", "torque", "--torso", "free"],
-                    "d4d27223f3c48839def697961e3190d456f078ec1e1fe7523f54ef0a673372b0", "e9a6085f3ddb0ef9da32c53709a2122034ca925a7ac894c06b417bc232ecf519"),
+                    "cceab0ccd30dbfc9f82ab0b38ca51139d22a1de015f655b7219be6a148efffa0", "3529d40f400ba52370133bdf7edca55118c654edd7618fd8bf7bfdd190a6affa"),
     "slope": (["--slope", "5", "--terrain-at", "0.5"],
-              "679c90f3f8fff3d36745c8f6a1fd7d8655612df34d2d83e61f84a9f40943d5f9", "a1bc75b7500ff8db589229ea8b7fb5598d8c2c0eda5685740c553d10092c1ecc"),
+              "d489df03ece78fd575e39965605bddd0516d47ee1407f53cd51fafcc64d5b694", "f9d726689a7e3dc7c3907f8ab5b7f819c8cc9e132c7e41cc070e4a5c10f538a8"),
     "rough": (["--rough", "0.01", "--terrain-at", "0.3", "--terrain-seed", "3"],
-              "5688cef8ab583ec342a6def8580dd29259ea62996a5d803f2e042e3882dd74a1", "bb386282a831a6fa6a33ee1246f076ce5ead9451df026e6ad6350c746dcc4922"),
-    "paper": (["--paper"], "a1380f963c05a2e82dd49ee784cd63aeed472cd15449f54a48559323276abcaa",
-              "7d9b810f4ec7b0c2345363e34a2dd56344c6b7378939d5b8d47017c9dd56560d"),
+              "fbe8d87ae913b51de2d2069d45be22f5ff5b4c651653b5329d55569dcda316c3", "b11ba9932eec165ac8073355cdcef604f2f58c2208debf006e4d9b6d63f5a10e"),
+    "paper": (["--paper"], "f0339441f17715a2ad096886467336beafdc8bf88482de212d02ee6590e01219",
+              "b1855fb17a9630122ce864ef043cad9d8b32e767a835c6d6329d73ad45f06401"),
     "sensors": (["--angle-noise", "0.01", "--contact-chatter", "1", "--seed", "4"],
-                "335e77c4cfd4b5dd90ec990fea52d2db91c3e717e6ce739f70db036f859661fe", "1c6516fa3205cef4f2e11f88c422757870175f128b4f7fb5e9e56658ec2ed429"),
+                "7dbe6f9ef1ab0c2e679119ab5b9c93ee07c81b28938dcbaf49cd4035aca70f78", "09e87669fa8ebe1c65342e2d1c779cc829f372e8b47ed4afa9314e9f701577ee"),
 }
 TIMING = ("wall_time_s", "cpu_time_s", "realtime_factor", "realtime_factor_cpu")
 # summary keys added after the reference was recorded (absent from it)
