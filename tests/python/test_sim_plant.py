@@ -148,8 +148,8 @@ def test_set_state_continues_exactly_and_resets_another_sim():
     assert np.array_equal(a.log_array(), b.log_array())
     # a state placed into a fresh sim and replayed with the same torques follows the
     # original closely at first: the solver's warm-start impulses (joints, contacts) are not
-    # part of the state: 0.2-0.3 mrad after one tick at 1, 2 and 5 s (1.5 mrad after 10;
-    # walking then amplifies it)
+    # part of the state: bounded here at 1 mrad after one tick (walking then amplifies the
+    # difference over later ticks)
     a = sim.Sim(model=MODEL)
     a.run(2.0)
     st = a.full_state()
