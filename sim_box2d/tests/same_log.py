@@ -9,7 +9,10 @@ out), and compares with the SHA-256s recorded from the binary of main without th
 (commit d1ea1f7, where libcpg's controller stepped Box2D directly; the same hashes as this
 branch's binary). Exit 1 on any difference; --print prints the hashes instead (how they were
 recorded). A change of libcpg's numerics on purpose changes the walks: then record the hashes
-again from the binary of the main that has it, before the plant is touched.
+again from the binary of the main that has it, before the plant is touched. The walking
+default level_gain 0.3 (issue 12) is such a change: every case also runs with
+"--level-gain 0" against the hashes recorded from d1ea1f7 (the same bit for bit), and the
+defaults' walks against LEVEL_ON, recorded with --print from the branch that made the change.
 """
 import hashlib
 import json
@@ -42,35 +45,71 @@ CASES = {
 TIMING = ("wall_time_s", "cpu_time_s", "realtime_factor", "realtime_factor_cpu")
 # summary keys added after the reference was recorded (absent from it)
 ADDED = ("external_impulses", "external_force_ticks")
+# the hip level calibration (issue 12) added these settings and made the walking default
+# level_gain 0.3: the cases run with "--level-gain 0" against the hashes above (the plant and
+# libcpg otherwise unchanged, bit for bit), and the default ones against LEVEL_ON below
+ADDED_PARAMS = ("level_gain", "level_offset_max_rad")
+OFF = ["--level-gain", "0"]
+# case -> (log sha256, summary sha256) with the walking defaults' level_gain 0.3 (--paper: off)
+LEVEL_ON = {
+    "default": ("d1cfd7914f95baae98f0c7e52c8fe02ae65c91618a369098a475d9578b4bd061",
+               "ee91ad1e6cdb79ef22dc232aea7b307ca8cbf78213db4988bbc5ede6f7fc4398"),
+    "push": ("8d4b9fca0638cea24c372fb020305ff1c410e5516d1a4484a8f639736fab28df",
+            "65eeaa9616efe9ab94828ef6daac6f0d510c91e644dac1eb5cf04b72c9f69e34"),
+    "pushback": ("6bff9c27f34b48d688bd9d54d1fd03fb522e818bdcd4a9ec26b94c18101bcbb1",
+                "77b2dd00fb10e696ede4abef5126210f2447d124dfa18ee8f08a0af643cac057"),
+    "penalty": ("db852534d65cbc9ab152948a19fc75e56a34167285b89f5eefe5c64046d5a03d",
+               "ea11ccaa79964c223cc59c8f0868c67c31a40e25f669cc0bbbb7e71bfc1d90fd"),
+    "torque_free": ("cceab0ccd30dbfc9f82ab0b38ca51139d22a1de015f655b7219be6a148efffa0",
+                   "37dc899bb5503141f0dbbdbae6dad7956cd57c1a10ca4003862d8b4784001b36"),
+    "slope": ("4be38b5648a196cc1f8830603fff2aeb50987dd27518df24898f522fa07321b5",
+             "8539837bbbdc1b96070f086f9d6c161f5e3770eeb706ede119eb45c5ef7016e1"),
+    "rough": ("ceb0f813c0c7f949429607851e702c749aecf8ac9629b73d0be4753b3965e61e",
+             "c399e2a85613992cbbe4856048c5cf3de70be6495c3b3bdd6fba690ef95e43a5"),
+    "sensors": ("45e9a5c7c08546d2dd878843e855a6021b8e925260f7e097e99d07a727bd47eb",
+               "0e96a69565aa17bba7a8d67efaf74b7b80a8f64479f76e81f783b75526956ade"),
+}
 
 
-def summary_hash(path):
+def summary_hash(path, strip_added=True):
     s = json.load(open(path))
     for k in TIMING + ADDED:
         s.pop(k, None)
     s.get("model", {}).pop("file", None)
+    if strip_added:
+        for k in ADDED_PARAMS:
+            s.get("params", {}).pop(k, None)
     return hashlib.sha256(json.dumps(s, sort_keys=True).encode()).hexdigest()
+
+
+def walk(binary, tmp, name, opts, strip_added):
+    log = os.path.join(tmp, name + ".csv")
+    summ = os.path.join(tmp, name + ".json")
+    subprocess.run([binary, "--duration", "8", "--quiet", "--log", log, "--summary", summ] + opts,
+                   check=True, stdout=subprocess.DEVNULL)
+    return hashlib.sha256(open(log, "rb").read()).hexdigest(), summary_hash(summ, strip_added)
 
 
 def main(binary, show):
     bad = 0
+    n = 0
     with tempfile.TemporaryDirectory() as tmp:
         for name, (opts, log_ref, sum_ref) in CASES.items():
-            log = os.path.join(tmp, name + ".csv")
-            summ = os.path.join(tmp, name + ".json")
-            subprocess.run([binary, "--duration", "8", "--quiet", "--log", log, "--summary",
-                            summ] + opts, check=True, stdout=subprocess.DEVNULL)
-            got_log = hashlib.sha256(open(log, "rb").read()).hexdigest()
-            got_sum = summary_hash(summ)
-            if show:
-                print('"%s": log %s summary %s' % (name, got_log, got_sum))
-                continue
-            ok = got_log == log_ref and got_sum == sum_ref
-            bad += not ok
-            print("same_log: %-12s %s" % (name, "same" if ok else
-                                           "DIFFERS: log %s summary %s" % (got_log, got_sum)))
+            runs = [("off", opts + OFF, (log_ref, sum_ref), True)]
+            if name != "paper":  # --paper has the calibration off already
+                runs.append(("on", opts, LEVEL_ON.get(name), False))
+            for tag, o, ref, strip in runs:
+                got = walk(binary, tmp, name, o, strip)
+                if show:
+                    print('"%s" (level %s): log %s summary %s' % (name, tag, got[0], got[1]))
+                    continue
+                ok = ref is not None and got == tuple(ref)
+                n += 1
+                bad += not ok
+                print("same_log: %-12s level %-3s %s" % (name, tag, "same" if ok else
+                                                        "DIFFERS: log %s summary %s" % got))
     if not show:
-        print("same_log: %d of %d walks differ" % (bad, len(CASES)))
+        print("same_log: %d of %d walks differ" % (bad, n))
     return 1 if bad else 0
 
 
