@@ -71,7 +71,10 @@ def test_python_libcpg_controller_drives_the_plant_like_the_native_walk():
               "pd.0.tau_max": c.tau_max, "pd.1.tau_max": c.tau_max,
               "phase_coupling": c.phase_coupling, "phase_error_max": c.phase_error_max,
               "gait.refractory_s": c.refractory_s, "startup_duration": c.startup_duration,
-              "startup_knee_lift": c.startup_knee_lift, "startup_timeout": c.startup_timeout}
+              "startup_knee_lift": c.startup_knee_lift, "startup_timeout": c.startup_timeout,
+              "level_gain": c.level_gain, "level_offset_max": c.level_offset_max,
+              # the sim's: knee to foot centre over hip to knee (Table I legs of 0.2 m)
+              "level_shank_ratio": (0.2 * c.leg_scale - c.foot_radius) / (0.2 * c.leg_scale)}
     ctl = Controller.from_model(Model.load(MODEL), params)
     for _ in range(3000):
         st = plant.full_state()
