@@ -99,20 +99,15 @@ cpg_status cpg_controller_def_set_model(cpg_controller_def *def, int n_basis, cp
     return CPG_OK;
 }
 
-/* cpg_dmp_step through the kernel basis (the same result; the controller
- * uses the basis path only, see cpg_controller_init). The phase is on the
- * grid, r is the validated r0 and the window was checked: only the DMP step
- * can fail (a diverging model). */
+/* cpg_dmp_step on a regressor view (which may have no weights). The phase
+ * is on the grid and r is the validated r0: only the DMP step can fail (a
+ * diverging model). */
 static cpg_status controller_dmp_step(cpg_dmp *dmp, const cpg_lwr *lwr, const cpg_osc *osc,
                                       cpg_scalar dt)
 {
-    cpg_lwr_basis basis;
     cpg_scalar f = CPG_S(0.0); /* also the forcing term of zero weights (a view without w) */
     if (lwr->w != NULL)
-    {
-        (void)cpg_lwr_basis_eval(lwr, osc->phi, &basis);
-        (void)cpg_lwr_predict_basis(lwr, &basis, osc->r, &f);
-    }
+        (void)cpg_lwr_predict(lwr, osc->phi, osc->r, &f);
     return cpg_dmp_step_f(dmp, osc, f, dt);
 }
 
@@ -212,7 +207,8 @@ static cpg_status controller_probe(const cpg_controller_def *def, cpg_scalar cy[
 {
     cpg_lwr view;
     cpg_status s = cpg_lwr_init_view(&view, &def->lwr, NULL);
-    /* the tick evaluates kernels through cpg_lwr_basis only */
+    /* the kernel window bounds the tick's time (and the basis buffer of
+     * cpg_lwr_basis users): at most CPG_LWR_MAX_WINDOW kernels per phase */
     if (s == CPG_OK && 2 * view.n_half + 1 > CPG_LWR_MAX_WINDOW)
         s = CPG_ERR_ARG;
     for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
@@ -449,33 +445,31 @@ static void controller_startup(const cpg_controller *ctl, cpg_output *out)
 
 #if CPG_ONLINE_LEARNING
 /* Kinesthetic teaching of joint j: the measured motion is the demonstration;
- * the teacher is the joint's DMP (same def and offset) with its own z. */
-static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors *in, cpg_tstep ts,
-                                   const cpg_lwr_basis *basis)
+ * the teacher is the joint's DMP (same def and offset) with its own z,
+ * teach_z. The RLS update recomputes the kernels of the phase (no activation
+ * buffer on the stack; the same values as the prediction's). */
+static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors *in, cpg_tstep ts)
 {
     const int t = type_of(j);
     const cpg_scalar sign = ctl->def.sign[t];
-    cpg_scalar f_target;
-    cpg_dmp teacher = ctl->dmp[j];
-    teacher.z = ctl->teach_z[j];
-    cpg_status s = cpg_dmp_teach(&teacher, signed_by(sign, in->q[j]), signed_by(sign, in->qd[j]),
-                                 ctl->gait.omega_hat, ts.dt, &f_target);
-    ctl->teach_z[j] = teacher.z;
+    cpg_scalar f_target = CPG_S(0.0);
+    cpg_status s =
+        cpg_dmp_teach_z(&ctl->dmp[j], &ctl->teach_z[j], signed_by(sign, in->q[j]),
+                        signed_by(sign, in->qd[j]), ctl->gait.omega_hat, ts.dt, &f_target);
     /* round-robin (controller.h): this joint's slot of the learn_every ticks */
     if (s == CPG_OK && j % ctl->def.learn_every == ctl->learn_slot)
-        s = cpg_lwr_update_basis(&ctl->lwr[t], basis, ctl->gait.osc[j].r, f_target);
+        s = cpg_lwr_update(&ctl->lwr[t], ctl->gait.osc[j].phi, ctl->gait.osc[j].r, f_target);
     return s;
 }
 #else
-#define controller_teach(ctl, j, in, ts, basis) CPG_OK
+#define controller_teach(ctl, j, in, ts) CPG_OK
 #endif
 
 /* The CPG half of Fig. 2 for one tick: the network (heel strikes, phase
- * reset, frequency), then per joint the learned forcing term at its
- * oscillator's phase, the DMP step and the desired angle and velocity. The
- * hip and knee of a leg run at the same phase and their regressors have the
- * same kernels, so the kernels are evaluated once per leg (results bit for
- * bit those of cpg_dmp_step and cpg_lwr_update). */
+ * reset, frequency), then per leg the learned forcing terms of its hip and
+ * knee at their (shared) phase, kernels evaluated once (cpg_lwr_predict_pair),
+ * and per joint the DMP step and the desired angle and velocity. Results are
+ * bit for bit those of cpg_dmp_step and cpg_lwr_update. */
 static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg_tstep ts,
                                  cpg_output *out)
 {
@@ -489,26 +483,29 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
         out->t_step = ev.t_step;
         out->phi_before = ev.phi_before;
     }
-    cpg_lwr_basis basis;
-    bool have_basis = false;
-    for (int j = 0; j < CPG_JOINT_COUNT && s == CPG_OK; ++j)
+    for (int hip = CPG_JOINT_L_HIP; hip < CPG_JOINT_COUNT && s == CPG_OK; hip += 2)
     {
-        const int t = type_of(j);
-        const cpg_osc *osc = &ctl->gait.osc[j];
-        if (!have_basis || basis.phi_in != osc->phi)
+        const int knee = hip + 1; /* cpg_joint order: each leg's hip, then its knee */
+        const cpg_osc *oh = &ctl->gait.osc[hip], *ok = &ctl->gait.osc[knee];
+        cpg_scalar f[2] = {CPG_S(0.0), CPG_S(0.0)};
+        if (oh->phi == ok->phi) /* always, unless a caller moved one oscillator */
+            s = cpg_lwr_predict_pair(&ctl->lwr[CPG_TYPE_HIP], &ctl->lwr[CPG_TYPE_KNEE], oh->phi,
+                                     oh->r, ok->r, &f[0], &f[1]);
+        else
         {
-            s = cpg_lwr_basis_eval(&ctl->lwr[t], osc->phi, &basis);
-            have_basis = s == CPG_OK;
+            s = cpg_lwr_predict(&ctl->lwr[CPG_TYPE_HIP], oh->phi, oh->r, &f[0]);
+            if (s == CPG_OK)
+                s = cpg_lwr_predict(&ctl->lwr[CPG_TYPE_KNEE], ok->phi, ok->r, &f[1]);
         }
-        cpg_scalar f = CPG_S(0.0);
-        if (s == CPG_OK)
-            s = cpg_lwr_predict_basis(&ctl->lwr[t], &basis, osc->r, &f);
-        if (s == CPG_OK)
-            s = cpg_dmp_step_f_ts(&ctl->dmp[j], osc, f, ts);
-        out->q_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].y);
-        out->qd_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].ydot);
-        if (CPG_ONLINE_LEARNING && s == CPG_OK && ctl->def.learn)
-            s = controller_teach(ctl, j, in, ts, &basis);
+        for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
+        {
+            const int j = hip + t;
+            s = cpg_dmp_step_f_ts(&ctl->dmp[j], &ctl->gait.osc[j], f[t], ts);
+            out->q_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].y);
+            out->qd_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].ydot);
+            if (CPG_ONLINE_LEARNING && s == CPG_OK && ctl->def.learn)
+                s = controller_teach(ctl, j, in, ts);
+        }
     }
     return s;
 }

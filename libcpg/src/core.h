@@ -56,4 +56,14 @@ struct cpg_lwr_def;
 cpg_status cpg_lwr_init_view(struct cpg_lwr *lwr, const struct cpg_lwr_def *def,
                              const cpg_scalar *w);
 
+/* cpg_dmp forward declaration for the teaching step below (dmp.h) */
+struct cpg_dmp;
+/// cpg_dmp_teach on a teaching state z kept outside the DMP (the controller's
+/// on-line learning: the DMP's own y, z, ydot, f are not touched): the same
+/// target and the same z update from dmp's def and offset; on error *z and
+/// *f_target are unchanged. No NULL checks (internal).
+cpg_status cpg_dmp_teach_z(const struct cpg_dmp *dmp, cpg_scalar *z, cpg_scalar y_demo,
+                           cpg_scalar ydot_demo, cpg_scalar omega, cpg_scalar dt,
+                           cpg_scalar *f_target);
+
 #endif /* CPG_CORE_H */

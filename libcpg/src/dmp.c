@@ -94,10 +94,10 @@ cpg_status cpg_dmp_step_f_ts(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar f, cpg
     return CPG_OK;
 }
 
-cpg_status cpg_dmp_teach(cpg_dmp *dmp, cpg_scalar y_demo, cpg_scalar ydot_demo, cpg_scalar omega,
-                         cpg_scalar dt, cpg_scalar *f_target)
+cpg_status cpg_dmp_teach_z(const cpg_dmp *dmp, cpg_scalar *z, cpg_scalar y_demo,
+                           cpg_scalar ydot_demo, cpg_scalar omega, cpg_scalar dt,
+                           cpg_scalar *f_target)
 {
-    CPG_CHECK(dmp != NULL && f_target != NULL, CPG_ERR_ARG);
     /* one compare per input (a NaN fails it; the controller teaches every
      * tick); the status only if one fails */
     if (!(cpg_abs(y_demo) <= CPG_VALUE_MAX && cpg_abs(ydot_demo) <= CPG_VALUE_MAX &&
@@ -112,13 +112,25 @@ cpg_status cpg_dmp_teach(cpg_dmp *dmp, cpg_scalar y_demo, cpg_scalar ydot_demo, 
     const cpg_scalar tau_ydot = cpg_div(ydot_demo, omega);
     cpg_scalar f;
     if (dmp->def.target == CPG_DMP_TARGET_EXACT)
-        f = cpg_sub(tau_ydot, dmp->z);
+        f = cpg_sub(tau_ydot, *z);
     else
         f = cpg_sub(tau_ydot, cpg_mul(dmp->def.beta_z, cpg_sub(dmp->y_m, y_demo)));
-    const cpg_scalar z =
-        cpg_add(dmp->z, cpg_mul(cpg_mul(omega, dt), dmp_z_rate(dmp, y_demo, dmp->z)));
-    if (!cpg_bounded(f) || !cpg_bounded(z))
+    const cpg_scalar z_new = cpg_add(*z, cpg_mul(cpg_mul(omega, dt), dmp_z_rate(dmp, y_demo, *z)));
+    if (!cpg_bounded(f) || !cpg_bounded(z_new))
         return CPG_ERR_NUMERIC;
+    *f_target = f;
+    *z = z_new;
+    return CPG_OK;
+}
+
+cpg_status cpg_dmp_teach(cpg_dmp *dmp, cpg_scalar y_demo, cpg_scalar ydot_demo, cpg_scalar omega,
+                         cpg_scalar dt, cpg_scalar *f_target)
+{
+    CPG_CHECK(dmp != NULL && f_target != NULL, CPG_ERR_ARG);
+    cpg_scalar z = dmp->z, f = CPG_S(0.0);
+    const cpg_status s = cpg_dmp_teach_z(dmp, &z, y_demo, ydot_demo, omega, dt, &f);
+    if (s != CPG_OK)
+        return s;
     *f_target = f;
     dmp->z = z;
     dmp->y = y_demo;

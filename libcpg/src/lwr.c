@@ -313,6 +313,42 @@ cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg
     return CPG_OK;
 }
 
+cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar phi, cpg_scalar ra,
+                                cpg_scalar rb, cpg_scalar *fa, cpg_scalar *fb)
+{
+    CPG_CHECK(a != NULL && b != NULL && fa != NULL && fb != NULL, CPG_ERR_ARG);
+    if (b->n_basis != a->n_basis || b->n_half != a->n_half || b->def.h != a->def.h ||
+        b->def.kernel != a->def.kernel)
+        return CPG_ERR_ARG;
+    /* one compare per input on the tick path (a NaN fails it); the status only if one fails */
+    if (!(cpg_abs(phi) <= CPG_VALUE_MAX && cpg_abs(ra) <= CPG_LWR_R_MAX &&
+          cpg_abs(rb) <= CPG_LWR_R_MAX))
+        return cpg_status_worst(lwr_check_sample(phi, ra, CPG_S(0.0)),
+                                lwr_check_sample(phi, rb, CPG_S(0.0)));
+    const cpg_scalar phi_w = cpg_wrap_2pi(phi);
+    cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
+    const int n_win = 2 * a->n_half + 1;
+    int k = lwr_window_start(a, phi_w);
+    cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0), b0 = CPG_S(0.0), b1 = CPG_S(0.0);
+    cpg_scalar den = CPG_S(0.0); /* every sum in cpg_lwr_predict's order */
+    for (int i = 0; i < n_win; ++i)
+    {
+        const cpg_scalar psi = lwr_psi(a, k, phi_w, cphi, sphi);
+        a0 = cpg_add(a0, cpg_mul_unit(a->w[2 * k], psi));
+        a1 = cpg_add(a1, cpg_mul_unit(a->w[2 * k + 1], psi));
+        b0 = cpg_add(b0, cpg_mul_unit(b->w[2 * k], psi));
+        b1 = cpg_add(b1, cpg_mul_unit(b->w[2 * k + 1], psi));
+        den = cpg_add(den, psi);
+        if (++k == a->n_basis)
+            k = 0;
+    }
+    const cpg_scalar inv_den = lwr_inv_den(den);
+    *fa = lwr_f(a0, a1, inv_den, cphi, sphi, ra);
+    *fb = lwr_f(b0, b1, inv_den, cphi, sphi, rb);
+    return CPG_OK;
+}
+
 /* Keep P symmetric positive definite and bounded by p0 (docs/paper.md 1.5). */
 static void lwr_bound_p(cpg_scalar *p, cpg_scalar p0)
 {

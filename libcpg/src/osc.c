@@ -58,9 +58,14 @@ cpg_status cpg_osc_step_ts(cpg_osc *osc, cpg_tstep ts)
         return st;
     /* tau r_dot = -mu (r - r0)  ->  r_dot = -omega mu (r - r0); an Euler factor
      * above 1 would overshoot r0 (and make r negative), so it is capped at the
-     * exact relaxation: r stays between its old value and r0 */
-    const cpg_scalar k = cpg_min(cpg_mul(cpg_tstep_mul(osc->omega, ts), osc->mu), CPG_S(1.0));
-    osc->r = cpg_sub(osc->r, cpg_mul(k, cpg_sub(osc->r, osc->r0)));
+     * exact relaxation: r stays between its old value and r0. At r = r0 (from
+     * the start where r_init = r0, as in cpg_gait) the step changes nothing,
+     * in both builds: skipped */
+    if (osc->r != osc->r0)
+    {
+        const cpg_scalar k = cpg_min(cpg_mul(cpg_tstep_mul(osc->omega, ts), osc->mu), CPG_S(1.0));
+        osc->r = cpg_sub(osc->r, cpg_mul(k, cpg_sub(osc->r, osc->r0)));
+    }
 #if defined(CPG_FIXED_POINT)
     /* exact omega dt in Q44; the part below one LSB is carried to the next step */
     const int64_t w_dt44 = cpg_mul_wide(osc->omega, ts.dt_q28) + (int64_t)osc->phi_sub;

@@ -158,6 +158,16 @@ CPG_API cpg_status cpg_lwr_activations(const cpg_lwr *lwr, cpg_scalar phi, cpg_s
 /// @param[in] phi phase [rad]  @param[in] r amplitude [-]  @param[out] f [rad]
 /// @return CPG_OK, CPG_ERR_ARG (NULL, phi or r out of range), CPG_ERR_NUMERIC (not finite).
 CPG_API cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f);
+/// cpg_lwr_predict of two regressors with the same kernels (n_basis, kernel,
+/// h, psi_min: the controller's hip and knee regressors, at the phase their
+/// leg shares) with the kernels evaluated once and no activation buffer: fa
+/// and fb are bit for bit cpg_lwr_predict(a, phi, ra) and cpg_lwr_predict(b, phi, rb).
+/// @param[in] phi phase [rad] @param[in] ra, rb amplitudes [-] @param[out] fa, fb [rad]
+/// @return CPG_OK, CPG_ERR_ARG (NULL, other kernels, phi or r out of range),
+///         CPG_ERR_NUMERIC (not finite); on error fa and fb are unchanged.
+CPG_API cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar phi,
+                                        cpg_scalar ra, cpg_scalar rb, cpg_scalar *fa,
+                                        cpg_scalar *fb);
 /// One incremental RLS update of every kernel active at phi, eq (9) with psi.
 /// @param[in] target forcing-term target [rad]
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STATE (learn off), CPG_ERR_NUMERIC.
