@@ -356,9 +356,15 @@ static cpg_status controller_check_sensors(const cpg_controller *ctl, const cpg_
     return s;
 }
 
-/* Place every DMP on its limit cycle at the phase its leg is reset to. */
-static void controller_enter_walk(cpg_controller *ctl, int leg)
+/* The hand-over to the CPG: the touchdown of the leading leg is the CPG's
+ * first heel strike; every DMP is placed on its limit cycle at the phase its
+ * leg is reset to. */
+CPG_NOINLINE static cpg_status controller_enter_walk(cpg_controller *ctl, const cpg_sensors *in,
+                                                     cpg_output *out)
 {
+    const int leg = ctl->def.startup_leg;
+    cpg_gait_event ev;
+    const cpg_status s = cpg_gait_start(&ctl->gait, leg, in->contact, &ev);
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
         const int t = type_of(j);
@@ -367,13 +373,16 @@ static void controller_enter_walk(cpg_controller *ctl, int leg)
         ctl->teach_z[j] = ctl->cycle_z[t][ph];
     }
     ctl->mode = CPG_MODE_WALK;
+    out->heel_strike = ev.heel_strike;
+    return s;
 }
 
 /* Phase coupling: shift every phase by k_c dt clamp(dphi_r), dphi_r the
  * stance hip's tracking error over the slope of its pattern (q_des, qd_des of
  * the last tick; dq_des/dphi = qd_des / omega_hat). |shift| <= phase_error_max
  * <= pi because k_c dt <= 1; the legs stay pi apart. */
-static cpg_status controller_phase_couple(cpg_controller *ctl, const cpg_sensors *in, cpg_tstep ts)
+CPG_NOINLINE static cpg_status controller_phase_couple(cpg_controller *ctl, const cpg_sensors *in,
+                                                       cpg_tstep ts)
 {
     const cpg_controller_kept *d = &ctl->def;
     const int leg = ctl->gait.stance_leg;
@@ -407,7 +416,7 @@ static bool controller_startup_done(cpg_controller *ctl, const cpg_sensors *in)
 /* Start-up: minimum-jerk move to the heel-strike posture. Not computed on the
  * tick that hands over to the CPG (the CPG writes q_des then), which keeps that
  * tick, the longest, short. */
-static void controller_startup(const cpg_controller *ctl, cpg_output *out)
+CPG_NOINLINE static void controller_startup(const cpg_controller *ctl, cpg_output *out)
 {
     const cpg_controller_kept *d = &ctl->def;
     const int lead = d->startup_leg;
@@ -483,6 +492,9 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
         out->t_step = ev.t_step;
         out->phi_before = ev.phi_before;
     }
+    /* every oscillator runs at omega_hat (cpg_gait): one phase advance for all four DMPs */
+    const cpg_scalar omega = ctl->gait.osc[CPG_JOINT_L_HIP].omega;
+    const cpg_scalar w_dt = cpg_tstep_mul(omega, ts);
     for (int hip = CPG_JOINT_L_HIP; hip < CPG_JOINT_COUNT && s == CPG_OK; hip += 2)
     {
         const int knee = hip + 1; /* cpg_joint order: each leg's hip, then its knee */
@@ -500,7 +512,9 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
         for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
         {
             const int j = hip + t;
-            s = cpg_dmp_step_f_ts(&ctl->dmp[j], &ctl->gait.osc[j], f[t], ts);
+            const cpg_scalar om = ctl->gait.osc[j].omega;
+            s = cpg_dmp_step_wdt(&ctl->dmp[j], om, om == omega ? w_dt : cpg_tstep_mul(om, ts),
+                                 f[t]);
             out->q_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].y);
             out->qd_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].ydot);
             if (CPG_ONLINE_LEARNING && s == CPG_OK && ctl->def.learn)
@@ -511,22 +525,26 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
 }
 
 /* PD tracking of every joint, and the torque contract: a torque that is not
- * finite or beyond its joint's limit is a fault, never an output. */
+ * finite or beyond its joint's limit is a fault, never an output. The sensors
+ * were checked (|q| <= q_limit, |qd| <= CPG_VALUE_MAX); a desired value beyond
+ * +-CPG_VALUE_MAX (a start-up move too fast for the range) is a fault. */
 static cpg_status controller_track(cpg_controller *ctl, const cpg_sensors *in, cpg_output *out)
 {
-    cpg_status s = CPG_OK;
-    for (int j = 0; j < CPG_JOINT_COUNT && s == CPG_OK; ++j)
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
-        s = cpg_pd_step(&ctl->pd[j], out->q_des[j], out->qd_des[j], in->q[j], in->qd[j],
-                        &out->torque[j]);
-        if (s == CPG_OK && !(cpg_abs(out->torque[j]) <= ctl->pd[j].def.tau_max))
-            s = CPG_ERR_NUMERIC;
+        if (!cpg_bounded(out->q_des[j]) || !cpg_bounded(out->qd_des[j]))
+            return CPG_ERR_NUMERIC;
+        out->torque[j] =
+            cpg_pd_law(&ctl->pd[j], out->q_des[j], out->qd_des[j], in->q[j], in->qd[j]);
+        if (!(cpg_abs(out->torque[j]) <= ctl->pd[j].def.tau_max))
+            return CPG_ERR_NUMERIC;
     }
-    return s;
+    return CPG_OK;
 }
 
 /* An error return: every output zero (torques included), no heel strike. */
-static cpg_status controller_fail(const cpg_controller *ctl, cpg_output *out, cpg_status s)
+CPG_NOINLINE static cpg_status controller_fail(const cpg_controller *ctl, cpg_output *out,
+                                               cpg_status s)
 {
     memset(out, 0, sizeof *out);
     out->heel_strike = CPG_LEG_NONE;
@@ -553,13 +571,7 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *in, cp
     }
     /* Fig. 2: start-up move or CPG -> desired angles -> PD -> torques */
     if (ctl->mode == CPG_MODE_STARTUP && controller_startup_done(ctl, in))
-    {
-        /* the touchdown of the leading leg is the CPG's first heel strike */
-        cpg_gait_event ev;
-        s = cpg_gait_start(&ctl->gait, ctl->def.startup_leg, in->contact, &ev);
-        controller_enter_walk(ctl, ctl->def.startup_leg);
-        out->heel_strike = ev.heel_strike;
-    }
+        s = controller_enter_walk(ctl, in, out);
     if (ctl->mode == CPG_MODE_STARTUP)
         controller_startup(ctl, out);
     else if (s == CPG_OK)

@@ -56,8 +56,25 @@ struct cpg_lwr_def;
 cpg_status cpg_lwr_init_view(struct cpg_lwr *lwr, const struct cpg_lwr_def *def,
                              const cpg_scalar *w);
 
-/* cpg_dmp forward declaration for the teaching step below (dmp.h) */
+/// Keeps a cold path (start-up, faults) out of its caller, so the hot
+/// path's frame and code stay small; a hint only.
+#if defined(__GNUC__)
+#define CPG_NOINLINE __attribute__((noinline))
+#else
+#define CPG_NOINLINE
+#endif
+
+/* cpg_dmp and cpg_pd forward declarations for the tick-path steps below (dmp.h, pd.h) */
 struct cpg_dmp;
+struct cpg_pd;
+/// cpg_dmp_step_f_ts with the step's phase advance w_dt = cpg_tstep_mul(omega, ts)
+/// given (the controller's four DMPs share one) and without the step check
+/// (the caller validated ts): the same result [rad/s], [rad].
+cpg_status cpg_dmp_step_wdt(struct cpg_dmp *dmp, cpg_scalar omega, cpg_scalar w_dt, cpg_scalar f);
+/// The PD law of cpg_pd_step for inputs the caller knows to be within
+/// +-CPG_VALUE_MAX (no checks): updates the statistics, returns the torque [N m].
+cpg_scalar cpg_pd_law(struct cpg_pd *pd, cpg_scalar q_des, cpg_scalar qd_des, cpg_scalar q,
+                      cpg_scalar qd);
 /// cpg_dmp_teach on a teaching state z kept outside the DMP (the controller's
 /// on-line learning: the DMP's own y, z, ydot, f are not touched): the same
 /// target and the same z update from dmp's def and offset; on error *z and

@@ -75,10 +75,14 @@ cpg_status cpg_dmp_step_f_ts(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar f, cpg
     const cpg_status s = cpg_tstep_check(ts);
     if (s != CPG_OK)
         return s;
+    return cpg_dmp_step_wdt(dmp, osc->omega, cpg_tstep_mul(osc->omega, ts), f);
+}
+
+cpg_status cpg_dmp_step_wdt(cpg_dmp *dmp, cpg_scalar omega, cpg_scalar w_dt, cpg_scalar f)
+{
     if (!cpg_bounded(f))
         return CPG_ERR_NUMERIC; /* a diverged forcing term */
-    const cpg_scalar w_dt = cpg_tstep_mul(osc->omega, ts);
-    const cpg_scalar ydot = cpg_mul(osc->omega, cpg_add(dmp->z, f));
+    const cpg_scalar ydot = cpg_mul(omega, cpg_add(dmp->z, f));
     const cpg_scalar y = cpg_add(dmp->y, cpg_mul(w_dt, cpg_add(dmp->z, f)));
     const cpg_scalar rate = dmp_z_rate(dmp, dmp->y, dmp->z);
     const cpg_scalar z = cpg_add(dmp->z, cpg_mul(w_dt, rate));

@@ -430,12 +430,12 @@ static void lwr_rls_kernel(cpg_lwr *lwr, int k, cpg_scalar psi, cpg_scalar x0, c
         ++lwr->n_skipped;
         return;
     }
-    lwr_bound_p(q, lwr_p_of(lwr->def.p0));
     w[0] = n0;
     w[1] = n1;
     p[0] = q[0];
     p[1] = q[1];
     p[2] = q[2];
+    lwr_bound_p(p, lwr_p_of(lwr->def.p0)); /* in place: no copy of P_k in this frame */
     ++lwr->n_updates;
 }
 

@@ -47,6 +47,12 @@ cpg_status cpg_pd_step(cpg_pd *pd, cpg_scalar q_des, cpg_scalar qd_des, cpg_scal
         const cpg_scalar in[4] = {q_des, qd_des, q, qd};
         return cpg_check_values(in, 4);
     }
+    *tau = cpg_pd_law(pd, q_des, qd_des, q, qd);
+    return CPG_OK;
+}
+
+cpg_scalar cpg_pd_law(cpg_pd *pd, cpg_scalar q_des, cpg_scalar qd_des, cpg_scalar q, cpg_scalar qd)
+{
     /* bounded inputs and gains keep u finite (|u| < 1e9 N m), so the clamp
      * below (which a NaN would pass) always holds the torque to tau_max */
     const cpg_scalar u =
@@ -57,6 +63,5 @@ cpg_status cpg_pd_step(cpg_pd *pd, cpg_scalar q_des, cpg_scalar qd_des, cpg_scal
     if (mag > pd->def.tau_max)
         ++pd->n_saturated;
     pd->tau = cpg_clamp(u, cpg_neg(pd->def.tau_max), pd->def.tau_max);
-    *tau = pd->tau;
-    return CPG_OK;
+    return pd->tau;
 }
