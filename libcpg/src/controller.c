@@ -345,9 +345,14 @@ static cpg_status controller_check_sensors(const cpg_controller *ctl, const cpg_
     if (s == CPG_OK && ts.dt > ctl->def.dt_max)
 #endif
         s = CPG_ERR_ARG;
-    bool ok = true; /* one compare per value (a NaN fails it); the status only if one fails */
+    /* one compare per value (a NaN fails it), no branch per value; the status only if one fails */
+    bool ok = true;
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
-        ok = ok && cpg_abs(in->q[j]) <= ctl->def.q_limit && cpg_abs(in->qd[j]) <= CPG_VALUE_MAX;
+    {
+        const bool q_ok = cpg_abs(in->q[j]) <= ctl->def.q_limit;
+        const bool qd_ok = cpg_abs(in->qd[j]) <= CPG_VALUE_MAX;
+        ok = ok & q_ok & qd_ok;
+    }
     for (int j = 0; j < CPG_JOINT_COUNT && !ok; ++j)
     {
         s = cpg_status_worst(s, cpg_check_abs(in->q[j], ctl->def.q_limit));
@@ -527,8 +532,10 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
 /* PD tracking of every joint, and the torque contract: a torque that is not
  * finite or beyond its joint's limit is a fault, never an output. The sensors
  * were checked (|q| <= q_limit, |qd| <= CPG_VALUE_MAX); a desired value beyond
- * +-CPG_VALUE_MAX (a start-up move too fast for the range) is a fault. */
-static cpg_status controller_track(cpg_controller *ctl, const cpg_sensors *in, cpg_output *out)
+ * +-CPG_VALUE_MAX (a start-up move too fast for the range) is a fault. Out of
+ * line: its frame is not stacked under the on-line RLS update (Cortex-M0). */
+CPG_NOINLINE static cpg_status controller_track(cpg_controller *ctl, const cpg_sensors *in,
+                                                cpg_output *out)
 {
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
@@ -588,8 +595,9 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *in, cp
 #else
     ctl->time = cpg_add(ctl->time, ts.dt);
 #endif
-    ctl->learn_slot =
-        (uint8_t)(ctl->learn_slot + 1u == ctl->def.learn_every ? 0u : ctl->learn_slot + 1u);
+    if (CPG_ONLINE_LEARNING) /* the round-robin slot; a build without learning has none */
+        ctl->learn_slot =
+            (uint8_t)(ctl->learn_slot + 1u == ctl->def.learn_every ? 0u : ctl->learn_slot + 1u);
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
         out->phi[j] = ctl->gait.osc[j].phi;
     out->omega_hat = ctl->gait.omega_hat;

@@ -287,32 +287,6 @@ static cpg_scalar lwr_inv_den(cpg_scalar den)
     return den > CPG_S(1e-4) ? cpg_recip(den) : CPG_S(0.0);
 }
 
-cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f)
-{
-    CPG_CHECK(lwr != NULL && f != NULL, CPG_ERR_ARG);
-    const cpg_status s = lwr_check_sample(phi, r, CPG_S(0.0));
-    if (s != CPG_OK)
-        return s;
-    const cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    cpg_scalar cphi, sphi;
-    cpg_sincos(phi_w, &sphi, &cphi);
-    const int n_win = 2 * lwr->n_half + 1;
-    int k = lwr_window_start(lwr, phi_w);
-    cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0);
-    cpg_scalar den = CPG_S(0.0);
-    for (int i = 0; i < n_win; ++i)
-    {
-        const cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
-        a0 = cpg_add(a0, cpg_mul_unit(lwr->w[2 * k], psi));
-        a1 = cpg_add(a1, cpg_mul_unit(lwr->w[2 * k + 1], psi));
-        den = cpg_add(den, psi);
-        if (++k == lwr->n_basis)
-            k = 0;
-    }
-    *f = lwr_f(a0, a1, lwr_inv_den(den), cphi, sphi, r);
-    return CPG_OK;
-}
-
 cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar phi, cpg_scalar ra,
                                 cpg_scalar rb, cpg_scalar *fa, cpg_scalar *fb)
 {
@@ -332,9 +306,17 @@ cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar p
     int k = lwr_window_start(a, phi_w);
     cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0), b0 = CPG_S(0.0), b1 = CPG_S(0.0);
     cpg_scalar den = CPG_S(0.0); /* every sum in cpg_lwr_predict's order */
+    /* the tick's case, von Mises from the tables, without lwr_psi's per-kernel
+     * dispatch (the same expression, so the same bits) */
+    const bool tables = a->def.kernel == CPG_KERNEL_VON_MISES && a->cos_c != NULL;
+    const cpg_scalar h = a->def.h;
     for (int i = 0; i < n_win; ++i)
     {
-        const cpg_scalar psi = lwr_psi(a, k, phi_w, cphi, sphi);
+        const cpg_scalar psi =
+            tables ? cpg_exp(cpg_mul(h, cpg_sub(cpg_add(cpg_mul_unit(a->cos_c[k], cphi),
+                                                        cpg_mul_unit(a->sin_c[k], sphi)),
+                                                CPG_S(1.0))))
+                   : lwr_psi(a, k, phi_w, cphi, sphi);
         a0 = cpg_add(a0, cpg_mul_unit(a->w[2 * k], psi));
         a1 = cpg_add(a1, cpg_mul_unit(a->w[2 * k + 1], psi));
         b0 = cpg_add(b0, cpg_mul_unit(b->w[2 * k], psi));
@@ -347,6 +329,13 @@ cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar p
     *fa = lwr_f(a0, a1, inv_den, cphi, sphi, ra);
     *fb = lwr_f(b0, b1, inv_den, cphi, sphi, rb);
     return CPG_OK;
+}
+
+cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f)
+{
+    CPG_CHECK(lwr != NULL && f != NULL, CPG_ERR_ARG);
+    cpg_scalar unused;
+    return cpg_lwr_predict_pair(lwr, lwr, phi, r, r, f, &unused); /* one copy of eq (6) */
 }
 
 /* Keep P symmetric positive definite and bounded by p0 (docs/paper.md 1.5). */
