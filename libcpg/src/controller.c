@@ -506,8 +506,8 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
         const cpg_osc *oh = &ctl->gait.osc[hip], *ok = &ctl->gait.osc[knee];
         cpg_scalar f[2] = {CPG_S(0.0), CPG_S(0.0)};
         if (oh->phi == ok->phi) /* always, unless a caller moved one oscillator */
-            s = cpg_lwr_predict_pair(&ctl->lwr[CPG_TYPE_HIP], &ctl->lwr[CPG_TYPE_KNEE], oh->phi,
-                                     oh->r, ok->r, &f[0], &f[1]);
+            cpg_lwr_pair_eval(&ctl->lwr[CPG_TYPE_HIP], &ctl->lwr[CPG_TYPE_KNEE], oh->phi, oh->r,
+                              ok->r, f); /* one init, phases wrapped, r = r0 validated */
         else
         {
             s = cpg_lwr_predict(&ctl->lwr[CPG_TYPE_HIP], oh->phi, oh->r, &f[0]);

@@ -64,6 +64,18 @@ cpg_status cpg_lwr_init_view(struct cpg_lwr *lwr, const struct cpg_lwr_def *def,
 #define CPG_NOINLINE
 #endif
 
+/// cpg_lwr_predict_pair without its checks, for a caller that guarantees
+/// them (the controller's tick: both regressors from one init with shared
+/// centres, phi in [0, 2pi) from its oscillators, r their validated r0):
+/// f[0], f[1] are the forcing terms of a and b [rad].
+void cpg_lwr_pair_eval(const struct cpg_lwr *a, const struct cpg_lwr *b, cpg_scalar phi,
+                       cpg_scalar ra, cpg_scalar rb, cpg_scalar f[2]);
+
+/* cpg_osc forward declaration (osc.h) */
+struct cpg_osc;
+/// cpg_osc_step_ts for a step the caller validated (cpg_tstep_check): no checks.
+void cpg_osc_advance(struct cpg_osc *osc, cpg_tstep ts);
+
 /* cpg_dmp and cpg_pd forward declarations for the tick-path steps below (dmp.h, pd.h) */
 struct cpg_dmp;
 struct cpg_pd;

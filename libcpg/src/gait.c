@@ -180,7 +180,7 @@ cpg_status cpg_gait_step_ts(cpg_gait *gait, const bool *contact, cpg_tstep ts,
                          : cpg_min(cpg_add(gait->air_time[leg], ts.dt), gait->def.min_swing_s);
     }
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
-        (void)cpg_osc_step_ts(&gait->osc[j], ts); /* ts validated above */
+        cpg_osc_advance(&gait->osc[j], ts); /* ts validated above */
 #if defined(CPG_FIXED_POINT)
     gait->t_since_strike = cpg_tstep_accumulate(gait->t_since_strike, &gait->strike_sub, ts);
     gait->time = cpg_tstep_accumulate(gait->time, &gait->time_sub, ts);
@@ -209,9 +209,8 @@ cpg_status cpg_gait_start(cpg_gait *gait, int leg, const bool *contact, cpg_gait
 cpg_status cpg_gait_shift_phase(cpg_gait *gait, cpg_scalar shift)
 {
     CPG_CHECK(gait != NULL, CPG_ERR_ARG);
-    const cpg_status s = cpg_check_range(shift, cpg_neg(CPG_PI), CPG_PI);
-    if (s != CPG_OK)
-        return s;
+    if (!(cpg_abs(shift) <= CPG_PI)) /* one compare on the tick path (a NaN fails it) */
+        return cpg_check_range(shift, cpg_neg(CPG_PI), CPG_PI);
     /* a phase in [0, 2pi) plus |shift| <= pi needs no range check: wrapped
      * as cpg_osc_reset_phase does */
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)

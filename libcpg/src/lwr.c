@@ -299,10 +299,22 @@ cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar p
           cpg_abs(rb) <= CPG_LWR_R_MAX))
         return cpg_status_worst(lwr_check_sample(phi, ra, CPG_S(0.0)),
                                 lwr_check_sample(phi, rb, CPG_S(0.0)));
+    cpg_scalar f[2];
+    cpg_lwr_pair_eval(a, b, phi, ra, rb, f);
+    *fa = f[0];
+    *fb = f[1];
+    return CPG_OK;
+}
+
+void cpg_lwr_pair_eval(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar phi, cpg_scalar ra,
+                       cpg_scalar rb, cpg_scalar f[2])
+{
     const cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    cpg_scalar cphi, sphi;
-    cpg_sincos(phi_w, &sphi, &cphi);
+    cpg_scalar cs, sn;
+    cpg_sincos(phi_w, &sn, &cs);
+    const cpg_scalar cphi = cs, sphi = sn; /* in registers through the loop */
     const int n_win = 2 * a->n_half + 1;
+    const int n = a->n_basis;
     int k = lwr_window_start(a, phi_w);
     cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0), b0 = CPG_S(0.0), b1 = CPG_S(0.0);
     cpg_scalar den = CPG_S(0.0); /* every sum in cpg_lwr_predict's order */
@@ -322,13 +334,12 @@ cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar p
         b0 = cpg_add(b0, cpg_mul_unit(b->w[2 * k], psi));
         b1 = cpg_add(b1, cpg_mul_unit(b->w[2 * k + 1], psi));
         den = cpg_add(den, psi);
-        if (++k == a->n_basis)
+        if (++k == n)
             k = 0;
     }
     const cpg_scalar inv_den = lwr_inv_den(den);
-    *fa = lwr_f(a0, a1, inv_den, cphi, sphi, ra);
-    *fb = lwr_f(b0, b1, inv_den, cphi, sphi, rb);
-    return CPG_OK;
+    f[0] = lwr_f(a0, a1, inv_den, cphi, sphi, ra);
+    f[1] = lwr_f(b0, b1, inv_den, cphi, sphi, rb);
 }
 
 cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f)

@@ -56,6 +56,12 @@ cpg_status cpg_osc_step_ts(cpg_osc *osc, cpg_tstep ts)
     const cpg_status st = cpg_tstep_check(ts);
     if (st != CPG_OK)
         return st;
+    cpg_osc_advance(osc, ts);
+    return CPG_OK;
+}
+
+void cpg_osc_advance(cpg_osc *osc, cpg_tstep ts)
+{
     /* tau r_dot = -mu (r - r0)  ->  r_dot = -omega mu (r - r0); an Euler factor
      * above 1 would overshoot r0 (and make r negative), so it is capped at the
      * exact relaxation: r stays between its old value and r0. At r = r0 (from
@@ -74,7 +80,6 @@ cpg_status cpg_osc_step_ts(cpg_osc *osc, cpg_tstep ts)
 #else
     osc->phi = cpg_wrap_2pi(cpg_add(osc->phi, cpg_mul(osc->omega, ts.dt)));
 #endif
-    return CPG_OK;
 }
 
 cpg_status cpg_osc_reset_phase(cpg_osc *osc, cpg_scalar phi)
