@@ -235,14 +235,51 @@ static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scala
     return cpg_exp(cpg_neg(cpg_mul(lwr->def.h, cpg_mul(d, d))));
 }
 
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
+/* cpg_nearest_index(x, dc) for a wrapped phase x in [0, 2pi) on a core
+ * without a divide instruction (Cortex-M0): dc is 2pi/N to 1/2 LSB, so
+ * x N / 2pi, from one multiply by 2^33 / (4 pi 65536) = 10430.4, is within
+ * 0.1 of the quotient (2x + dc) / (2 dc); one step either way makes it exact
+ * (checked, else the division). num N < 2^29 and (num N >> 11) 10430 < 2^32. */
+static int lwr_nearest_centre(cpg_scalar x, cpg_scalar dc, int n)
+{
+    if (x < 0 || x >= CPG_TWO_PI || dc <= 0)
+        return cpg_nearest_index(x, dc);
+    const uint32_t num = 2u * (uint32_t)x + (uint32_t)dc, den = 2u * (uint32_t)dc;
+    uint32_t k = (((num * (uint32_t)n) >> 11) * 10430u) >> 22;
+    if (k * den > num)
+        --k;
+    else if (num - k * den >= den)
+        ++k;
+    if (k * den > num || num - k * den >= den)
+        return cpg_nearest_index(x, dc);
+    return (int)k;
+}
+#else
+static int lwr_nearest_centre(cpg_scalar x, cpg_scalar dc, int n)
+{
+    (void)n;
+    return cpg_nearest_index(x, dc);
+}
+#endif
+
 /* First kernel of the evaluation window around phi_w, in [0, N). */
 static int lwr_window_start(const cpg_lwr *lwr, cpg_scalar phi_w)
 {
-    int k_near = cpg_nearest_index(phi_w, lwr->dc);
-    int k0 = k_near - lwr->n_half;
-    k0 %= lwr->n_basis;
-    if (k0 < 0)
-        k0 += lwr->n_basis;
+    const int n = lwr->n_basis;
+    int k0 = lwr_nearest_centre(phi_w, lwr->dc, n) - lwr->n_half;
+    /* k0 in [-N, 2N) for a wrapped phase: no division (a library call on
+     * Cortex-M0); the general reduction otherwise */
+    if (k0 >= n && k0 < 2 * n)
+        k0 -= n;
+    else if (k0 < 0 && k0 >= -n)
+        k0 += n;
+    else if (k0 < 0 || k0 >= n)
+    {
+        k0 %= n;
+        if (k0 < 0)
+            k0 += n;
+    }
     return k0;
 }
 
