@@ -410,7 +410,7 @@ static int test_lwr_update_run(void)
     CPG_ENSURE(memcmp(a.P, b.P, sizeof(cpg_scalar) * 3 * NB) == 0);
     CPG_ENSURE(a.n_updates == b.n_updates && a.n_skipped == b.n_skipped && a.n_updates > 0);
 #if !defined(CPG_FIXED_POINT) /* Q16.16 has no NaN */
-    tt[N - 1] = S(NAN);
+    tt[N - 1] = cpg_test_nan();
     const cpg_scalar w0 = b.w[0];
     const uint32_t u0 = b.n_updates;
     CPG_ENSURE_STATUS(cpg_lwr_update_run(&b, ph, rr, tt, N), CPG_ERR_NUMERIC);
@@ -623,6 +623,69 @@ static int test_lwr_basis_same_as_direct(void)
     return 0;
 }
 
+/* cpg_lwr_predict_pair (the controller's tick: hip and knee regressors of one
+ * leg, kernels evaluated once) against the independent basis path
+ * (cpg_lwr_basis_eval + cpg_lwr_predict_basis of each regressor), bit for bit,
+ * for shared and own centre tables and the Gaussian kernel; refusals leave
+ * both outputs as they were. */
+static int test_lwr_predict_pair(void)
+{
+    static cpg_scalar st_a[CPG_LWR_STORAGE_LEN(NB, 0)], st_b[CPG_LWR_SHARED_STORAGE_LEN(NB, 0)];
+    static cpg_scalar st_g[CPG_LWR_STORAGE_LEN(NB, 0)], st_h[CPG_LWR_STORAGE_LEN(NB, 0)];
+    cpg_lwr_def d = cpg_lwr_default_def();
+    d.learn = false;
+    cpg_lwr a, b, g, g2;
+    CPG_ENSURE_OK(cpg_lwr_init(&a, &d, st_a, CPG_LWR_STORAGE_LEN(NB, 0)));
+    CPG_ENSURE_OK(cpg_lwr_init_shared(&b, &d, st_b, CPG_LWR_SHARED_STORAGE_LEN(NB, 0), &a));
+    cpg_lwr_def dg = d;
+    dg.kernel = CPG_KERNEL_GAUSSIAN;
+    dg.h = S(43.9);
+    CPG_ENSURE_OK(cpg_lwr_init(&g, &dg, st_g, CPG_LWR_STORAGE_LEN(NB, 0)));
+    CPG_ENSURE_OK(cpg_lwr_init(&g2, &dg, st_h, CPG_LWR_STORAGE_LEN(NB, 0)));
+    cpg_scalar wa[2 * NB], wb[2 * NB];
+    for (int k = 0; k < 2 * NB; ++k)
+    {
+        wa[k] = S(0.4 * sin(0.7 * k) - 0.05);
+        wb[k] = S(0.3 * cos(1.3 * k) + 0.1);
+    }
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&a, wa, 2 * NB));
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&b, wb, 2 * NB));
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&g, wa, 2 * NB));
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&g2, wb, 2 * NB));
+    const cpg_lwr *pairs[2][2] = {{&a, &b}, {&g, &g2}};
+    for (int p = 0; p < 2; ++p)
+        for (int i = -400; i < 2400; ++i)
+        {
+            const cpg_scalar phi = S(0.00731 * i), ra = S(0.7), rb = S(0.35 + 0.0001 * i);
+            cpg_lwr_basis basis;
+            cpg_scalar fa = S(0.0), fb = S(0.0), ea = S(0.0), eb = S(0.0);
+            CPG_ENSURE_OK(cpg_lwr_predict_pair(pairs[p][0], pairs[p][1], phi, ra, rb, &fa, &fb));
+            CPG_ENSURE_OK(cpg_lwr_basis_eval(pairs[p][0], phi, &basis));
+            CPG_ENSURE_OK(cpg_lwr_predict_basis(pairs[p][0], &basis, ra, &ea));
+            CPG_ENSURE_OK(cpg_lwr_predict_basis(pairs[p][1], &basis, rb, &eb));
+            CPG_ENSURE(memcmp(&fa, &ea, sizeof fa) == 0 && memcmp(&fb, &eb, sizeof fb) == 0);
+        }
+    /* refusals: other kernels, a phase or an amplitude out of range; outputs unchanged */
+    const cpg_scalar keep = S(1.25);
+    cpg_scalar fa = keep, fb = keep;
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &g, S(1.0), S(0.7), S(0.7), &fa, &fb), CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(40000.0), S(0.7), S(0.7), &fa, &fb),
+                      CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), S(0.7), S(101.0), &fa, &fb),
+                      CPG_ERR_ARG);
+#if CPG_TEST_HAS_NAN
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), cpg_test_nan(), S(0.7), &fa, &fb),
+                      CPG_ERR_NUMERIC);
+#endif
+    const long a0 = cpg_test_asserts;
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, NULL, S(1.0), S(0.7), S(0.7), &fa, &fb),
+                      CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), S(0.7), S(0.7), &fa, NULL), CPG_ERR_ARG);
+    CPG_ENSURE(cpg_test_asserts == a0 + 2);
+    CPG_ENSURE(fa == keep && fb == keep);
+    return 0;
+}
+
 /* cpg_lwr_init_shared: a regressor on another's centre tables needs 5 N (2 N
  * without learning) elements and predicts as an independent one. */
 static int test_lwr_init_shared(void)
@@ -822,6 +885,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_lwr_bad_inputs);
     CPG_RUN(test_lwr_basis_same_as_direct);
     CPG_RUN(test_lwr_init_shared);
+    CPG_RUN(test_lwr_predict_pair);
     CPG_RUN(test_lwr_range_limits);
     CPG_RUN(test_lwr_basis_errors);
     CPG_RUN(test_lwr_null_arguments);

@@ -202,9 +202,10 @@ CPG_API cpg_controller_def cpg_controller_default_def(void);
 /// reads the def's weights in place and computes the kernel centres on the
 /// fly: no scratch, well under 1 KB of stack), and only then writes ctl,
 /// carves storage and copies the weights.
-/// The kernels are evaluated once per leg through cpg_lwr_basis, so the kernel
-/// window 2 n_half + 1 must not exceed CPG_LWR_MAX_WINDOW (41; the default
-/// h = 2.5 N gives at most 13 for any N, h = 5.6 N at most 9).
+/// The tick evaluates the kernels once per leg for both regressors (as
+/// cpg_lwr_predict_pair, no activation buffer); the kernel window 2 n_half + 1
+/// must not exceed CPG_LWR_MAX_WINDOW (41; the default h = 2.5 N gives at most
+/// 13 for any N, h = 5.6 N at most 9), which bounds the tick's time.
 /// @return CPG_OK, CPG_ERR_ARG (also a window wider than CPG_LWR_MAX_WINDOW),
 ///         CPG_ERR_STORAGE, CPG_ERR_NUMERIC; on error ctl and storage are unchanged.
 CPG_API cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *def,

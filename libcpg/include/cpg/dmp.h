@@ -82,7 +82,7 @@ CPG_API void cpg_dmp_reset(cpg_dmp *dmp);
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC (non-finite dt or a state that became non-finite).
 CPG_API cpg_status cpg_dmp_step(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar dt);
 /// cpg_dmp_step with the forcing term already evaluated (for example by
-/// cpg_lwr_predict_basis, shared between joints).
+/// cpg_lwr_predict_pair, shared between joints).
 /// @param[in] osc oscillator @param[in] f forcing term at osc's phase [rad] @param[in] dt > 0 [s]
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_NUMERIC.
 CPG_API cpg_status cpg_dmp_step_f(cpg_dmp *dmp, const cpg_osc *osc, cpg_scalar f, cpg_scalar dt);

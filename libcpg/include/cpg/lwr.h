@@ -159,7 +159,7 @@ CPG_API cpg_status cpg_lwr_activations(const cpg_lwr *lwr, cpg_scalar phi, cpg_s
 /// @return CPG_OK, CPG_ERR_ARG (NULL, phi or r out of range), CPG_ERR_NUMERIC (not finite).
 CPG_API cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f);
 /// cpg_lwr_predict of two regressors with the same kernels (n_basis, kernel,
-/// h, psi_min: the controller's hip and knee regressors, at the phase their
+/// h, window: the controller's hip and knee regressors, at the phase their
 /// leg shares) with the kernels evaluated once and no activation buffer: fa
 /// and fb are bit for bit cpg_lwr_predict(a, phi, ra) and cpg_lwr_predict(b, phi, rb).
 /// @param[in] phi phase [rad] @param[in] ra, rb amplitudes [-] @param[out] fa, fb [rad]
