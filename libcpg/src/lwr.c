@@ -243,17 +243,18 @@ static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scala
  * (checked, else the division). num N < 2^29 and (num N >> 11) 10430 < 2^32. */
 static int lwr_nearest_centre(cpg_scalar x, cpg_scalar dc, int n)
 {
-    if (x < 0 || x >= CPG_TWO_PI || dc <= 0)
-        return cpg_nearest_index(x, dc);
-    const uint32_t num = 2u * (uint32_t)x + (uint32_t)dc, den = 2u * (uint32_t)dc;
-    uint32_t k = (((num * (uint32_t)n) >> 11) * 10430u) >> 22;
-    if (k * den > num)
-        --k;
-    else if (num - k * den >= den)
-        ++k;
-    if (k * den > num || num - k * den >= den)
-        return cpg_nearest_index(x, dc);
-    return (int)k;
+    if (x >= 0 && x < CPG_TWO_PI && dc > 0)
+    {
+        const uint32_t num = 2u * (uint32_t)x + (uint32_t)dc, den = 2u * (uint32_t)dc;
+        uint32_t k = (((num * (uint32_t)n) >> 11) * 10430u) >> 22;
+        if (k * den > num)
+            --k;
+        else if (num - k * den >= den)
+            ++k;
+        if (k * den <= num && num - k * den < den)
+            return (int)k;
+    }
+    return cpg_nearest_index(x, dc);
 }
 #else
 static int lwr_nearest_centre(cpg_scalar x, cpg_scalar dc, int n)
@@ -268,13 +269,13 @@ static int lwr_window_start(const cpg_lwr *lwr, cpg_scalar phi_w)
 {
     const int n = lwr->n_basis;
     int k0 = lwr_nearest_centre(phi_w, lwr->dc, n) - lwr->n_half;
-    /* k0 in [-N, 2N) for a wrapped phase: no division (a library call on
-     * Cortex-M0); the general reduction otherwise */
-    if (k0 >= n && k0 < 2 * n)
-        k0 -= n;
-    else if (k0 < 0 && k0 >= -n)
+    /* k0 in [-N, 2N) for a wrapped phase: one step, no division (a library
+     * call on Cortex-M0); the general reduction otherwise */
+    if (k0 < 0)
         k0 += n;
-    else if (k0 < 0 || k0 >= n)
+    else if (k0 >= n)
+        k0 -= n;
+    if ((unsigned)k0 >= (unsigned)n)
     {
         k0 %= n;
         if (k0 < 0)
