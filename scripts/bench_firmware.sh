@@ -87,6 +87,9 @@ for t in m4-runtime m4 m4-O3 m4-Os m0; do
   echo "  $t: libcpg in the image: flash $libfl, static RAM $libram;" \
     "whole replay image: flash (text+data) $((text + data)), static RAM (data+bss) $((data + bss))"
 done
+echo "  m4-runtime libcpg text by reach (firmware_stub/tools/flashsplit.py):" \
+  "$("$PY" firmware_stub/tools/flashsplit.py $B/m4-runtime/firmware_stub/cpg_fw.elf \
+    $B/m4-runtime/libcpg/libcpg.a arm-none-eabi-objdump)"
 for t in m4:cpg_fw_n25_learn m4:cpg_fw_n50 m0:cpg_fw_n25_learn; do
   IFS=: read -r d img <<<"$t"
   echo "  controller state $d $img, sizeof(cpg_controller) + storage: $(grep '^MODEL' $B/$d/$img.log | awk '{print $NF}')"
