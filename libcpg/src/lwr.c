@@ -269,18 +269,12 @@ static int lwr_window_start(const cpg_lwr *lwr, cpg_scalar phi_w)
 {
     const int n = lwr->n_basis;
     int k0 = lwr_nearest_centre(phi_w, lwr->dc, n) - lwr->n_half;
-    /* k0 in [-N, 2N) for a wrapped phase: one step, no division (a library
-     * call on Cortex-M0); the general reduction otherwise */
+    /* phi_w in [0, 2pi) puts the nearest centre in [0, N] and n_half <= (N - 1) / 2
+     * puts k0 in (-N, N): one step, no division (a library call on Cortex-M0) */
     if (k0 < 0)
         k0 += n;
     else if (k0 >= n)
         k0 -= n;
-    if ((unsigned)k0 >= (unsigned)n)
-    {
-        k0 %= n;
-        if (k0 < 0)
-            k0 += n;
-    }
     return k0;
 }
 

@@ -861,6 +861,38 @@ static int test_controller_more_refusals(void)
     return 0;
 }
 
+/* The tick's forcing terms (one kernel pass per leg for hip and knee) are
+ * those of cpg_lwr_predict at each joint's phase, bit for bit, also after a
+ * caller moved one oscillator so that a leg's hip and knee phases differ. */
+static int test_controller_forcing_per_joint(void)
+{
+    cpg_controller_def d = walk_def(false);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output out;
+    for (long i = 0; i < 120; ++i)
+    {
+        if (i == 60)
+            CPG_ENSURE_OK(cpg_osc_reset_phase(&ctl.gait.osc[CPG_JOINT_L_KNEE],
+                                              cpg_add(ctl.gait.osc[CPG_JOINT_L_KNEE].phi, S(0.3))));
+        contacts(i, in.contact);
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        {
+            const cpg_osc *o = &ctl.gait.osc[j];
+            cpg_scalar f = S(0.0);
+            CPG_ENSURE_OK(cpg_lwr_predict(&ctl.lwr[type_of(j)], o->phi, o->r, &f));
+            CPG_ENSURE(memcmp(&f, &ctl.dmp[j].f, sizeof f) == 0);
+        }
+        if (i >= 60)
+            CPG_ENSURE(ctl.gait.osc[CPG_JOINT_L_KNEE].phi != ctl.gait.osc[CPG_JOINT_L_HIP].phi ||
+                       out.heel_strike != CPG_LEG_NONE);
+    }
+    return 0;
+}
+
 static int test_controller_fault_mode(void)
 {
     cpg_controller_def d = walk_def(false);
@@ -1216,6 +1248,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_run_us_arguments);
     CPG_RUN(test_controller_phase_coupling);
     CPG_RUN(test_controller_run_batch);
+    CPG_RUN(test_controller_forcing_per_joint);
     CPG_RUN(test_controller_online_learning);
     CPG_RUN(test_controller_round_robin_is_rls);
     CPG_RUN(test_controller_determinism);
