@@ -508,11 +508,10 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
         if (oh->phi == ok->phi) /* always, unless a caller moved one oscillator */
             cpg_lwr_pair_eval(&ctl->lwr[CPG_TYPE_HIP], &ctl->lwr[CPG_TYPE_KNEE], oh->phi, oh->r,
                               ok->r, f); /* one init, phases wrapped, r = r0 validated */
-        else
+        else /* wrapped phases, r = r0 validated: the predictions cannot fail */
         {
-            s = cpg_lwr_predict(&ctl->lwr[CPG_TYPE_HIP], oh->phi, oh->r, &f[0]);
-            if (s == CPG_OK)
-                s = cpg_lwr_predict(&ctl->lwr[CPG_TYPE_KNEE], ok->phi, ok->r, &f[1]);
+            (void)cpg_lwr_predict(&ctl->lwr[CPG_TYPE_HIP], oh->phi, oh->r, &f[0]);
+            (void)cpg_lwr_predict(&ctl->lwr[CPG_TYPE_KNEE], ok->phi, ok->r, &f[1]);
         }
         for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
         {

@@ -243,17 +243,15 @@ static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scala
  * (checked, else the division). num N < 2^29 and (num N >> 11) 10430 < 2^32. */
 static int lwr_nearest_centre(cpg_scalar x, cpg_scalar dc, int n)
 {
-    if (x >= 0 && x < CPG_TWO_PI && dc > 0)
-    {
-        const uint32_t num = 2u * (uint32_t)x + (uint32_t)dc, den = 2u * (uint32_t)dc;
-        uint32_t k = (((num * (uint32_t)n) >> 11) * 10430u) >> 22;
-        if (k * den > num)
-            --k;
-        else if (num - k * den >= den)
-            ++k;
-        if (k * den <= num && num - k * den < den)
-            return (int)k;
-    }
+    /* x in [0, 2pi) (wrapped by every caller), dc = 2pi/N > 0 (init) */
+    const uint32_t num = 2u * (uint32_t)x + (uint32_t)dc, den = 2u * (uint32_t)dc;
+    uint32_t k = (((num * (uint32_t)n) >> 11) * 10430u) >> 22;
+    if (k * den > num)
+        --k;
+    else if (num - k * den >= den)
+        ++k;
+    if (k * den <= num && num - k * den < den)
+        return (int)k;
     return cpg_nearest_index(x, dc);
 }
 #else
@@ -269,13 +267,12 @@ static int lwr_window_start(const cpg_lwr *lwr, cpg_scalar phi_w)
 {
     const int n = lwr->n_basis;
     int k0 = lwr_nearest_centre(phi_w, lwr->dc, n) - lwr->n_half;
-    /* phi_w in [0, 2pi) puts the nearest centre in [0, N] and n_half <= (N - 1) / 2
-     * puts k0 in (-N, N): one step, no division (a library call on Cortex-M0) */
+    /* phi_w in [0, 2pi) puts the nearest centre in [0, N] and 0 <= n_half <= (N - 1) / 2
+     * puts k0 in (-N, N] (N itself when n_half = 0, N = 2): one step either way, no
+     * division (a library call on Cortex-M0) */
     if (k0 < 0)
-        k0 += n;
-    else if (k0 >= n)
-        k0 -= n;
-    return k0;
+        return k0 + n;
+    return k0 < n ? k0 : k0 - n;
 }
 
 /* Range of one sample: phase and target within +-CPG_VALUE_MAX, amplitude

@@ -862,8 +862,11 @@ static int test_controller_more_refusals(void)
 }
 
 /* The tick's forcing terms (one kernel pass per leg for hip and knee) are
- * those of cpg_lwr_predict at each joint's phase, bit for bit, also after a
- * caller moved one oscillator so that a leg's hip and knee phases differ. */
+ * those of cpg_lwr_predict at each joint's phase and its DMP steps those of
+ * cpg_dmp_step_f, bit for bit, also after a caller moved one oscillator's
+ * phase (a leg's hip and knee apart) or frequency; a DMP of the first leg
+ * that diverges stops the tick; a start-up move too fast for the range is a
+ * safe stop. */
 static int test_controller_forcing_per_joint(void)
 {
     cpg_controller_def d = walk_def(false);
@@ -877,6 +880,11 @@ static int test_controller_forcing_per_joint(void)
         if (i == 60)
             CPG_ENSURE_OK(cpg_osc_reset_phase(&ctl.gait.osc[CPG_JOINT_L_KNEE],
                                               cpg_add(ctl.gait.osc[CPG_JOINT_L_KNEE].phi, S(0.3))));
+        if (i == 80)
+            CPG_ENSURE_OK(cpg_osc_set_omega(&ctl.gait.osc[CPG_JOINT_R_KNEE],
+                                            cpg_mul(ctl.gait.omega_hat, S(1.1))));
+        cpg_dmp before[CPG_JOINT_COUNT];
+        memcpy(before, ctl.dmp, sizeof before);
         contacts(i, in.contact);
         CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
         for (int j = 0; j < CPG_JOINT_COUNT; ++j)
@@ -885,11 +893,29 @@ static int test_controller_forcing_per_joint(void)
             cpg_scalar f = S(0.0);
             CPG_ENSURE_OK(cpg_lwr_predict(&ctl.lwr[type_of(j)], o->phi, o->r, &f));
             CPG_ENSURE(memcmp(&f, &ctl.dmp[j].f, sizeof f) == 0);
+            CPG_ENSURE_OK(cpg_dmp_step_f(&before[j], o, f, S(DT)));
+            CPG_ENSURE(memcmp(&before[j].y, &ctl.dmp[j].y, sizeof f) == 0 &&
+                       memcmp(&before[j].z, &ctl.dmp[j].z, sizeof f) == 0);
         }
         if (i >= 60)
             CPG_ENSURE(ctl.gait.osc[CPG_JOINT_L_KNEE].phi != ctl.gait.osc[CPG_JOINT_L_HIP].phi ||
                        out.heel_strike != CPG_LEG_NONE);
     }
+    CPG_ENSURE(ctl.gait.osc[CPG_JOINT_R_KNEE].omega != ctl.gait.omega_hat);
+    CPG_ENSURE_OK(cpg_dmp_set_state(&ctl.dmp[CPG_JOINT_L_HIP], S(32767.0), S(32767.0)));
+    CPG_ENSURE_STATUS(cpg_controller_tick(&ctl, &in, S(DT), &out), CPG_ERR_NUMERIC);
+    CPG_ENSURE(ctl.mode == CPG_MODE_FAULT && zero_torques(&out));
+    /* start-up from 900 rad in 10 ms: the desired velocity leaves +-CPG_VALUE_MAX */
+    d = walk_def(false);
+    d.startup_duration = S(0.01);
+    d.q_limit = S(1000.0);
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    memset(&in, 0, sizeof in);
+    in.q[CPG_JOINT_L_HIP] = S(900.0);
+    cpg_status st = CPG_OK;
+    for (int i = 0; i < 10 && st == CPG_OK; ++i)
+        st = cpg_controller_tick(&ctl, &in, S(DT), &out);
+    CPG_ENSURE(st == CPG_ERR_NUMERIC && ctl.mode == CPG_MODE_FAULT && zero_torques(&out));
     return 0;
 }
 

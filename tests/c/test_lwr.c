@@ -677,12 +677,70 @@ static int test_lwr_predict_pair(void)
     CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), cpg_test_nan(), S(0.7), &fa, &fb),
                       CPG_ERR_NUMERIC);
 #endif
+    /* each kernel property alone: N, the window (psi_min), h, the shape (h = 110 gives
+     * both shapes a window of 3 at N = 25) */
+    static cpg_scalar st_c[CPG_LWR_STORAGE_LEN(NB + 1, 0)];
+    cpg_lwr c, c2;
+    for (int k = 0; k < 4; ++k)
+    {
+        cpg_lwr_def da = d, dc = d;
+        if (k == 0)
+            dc.n_basis = NB + 1;
+        else if (k == 1)
+            dc.psi_min = S(0.3);
+        else if (k == 2)
+            dc.h = S(62.0);
+        else
+        {
+            da.h = S(110.0);
+            dc.h = S(110.0);
+            dc.kernel = CPG_KERNEL_GAUSSIAN;
+        }
+        CPG_ENSURE_OK(cpg_lwr_init(&c, &da, st_g, CPG_LWR_STORAGE_LEN(NB, 0)));
+        CPG_ENSURE_OK(cpg_lwr_init(&c2, &dc, st_c, CPG_LWR_STORAGE_LEN(NB + 1, 0)));
+        CPG_ENSURE(k < 2 || c.n_half == c2.n_half);
+        CPG_ENSURE(k != 1 || c.n_half != c2.n_half);
+        CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&c, &c2, S(1.0), S(0.7), S(0.7), &fa, &fb),
+                          CPG_ERR_ARG);
+    }
     const long a0 = cpg_test_asserts;
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(NULL, &b, S(1.0), S(0.7), S(0.7), &fa, &fb),
+                      CPG_ERR_ARG);
     CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, NULL, S(1.0), S(0.7), S(0.7), &fa, &fb),
                       CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), S(0.7), S(0.7), NULL, &fb), CPG_ERR_ARG);
     CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), S(0.7), S(0.7), &fa, NULL), CPG_ERR_ARG);
-    CPG_ENSURE(cpg_test_asserts == a0 + 2);
+    CPG_ENSURE(cpg_test_asserts == a0 + 4);
     CPG_ENSURE(fa == keep && fb == keep);
+    return 0;
+}
+
+/* The first kernel of the window (cpg_lwr_basis.k0) is the nearest centre,
+ * floor((2 phi + dc) / (2 dc)), less n_half, modulo N: in fixed point exactly,
+ * over phases 7 LSB apart across [0, 2pi) for kernel counts from 2 to 256 (the
+ * Cortex-M0 build finds it without a division, lwr.c). */
+static int test_lwr_window_start(void)
+{
+#if defined(CPG_FIXED_POINT)
+    static const int counts[] = {2, 3, 7, 25, 50, 128, 256};
+    for (size_t c = 0; c < sizeof counts / sizeof counts[0]; ++c)
+    {
+        cpg_lwr_def d = cpg_lwr_default_def();
+        d.learn = false;
+        d.n_basis = counts[c];
+        d.h = S(2.5 * counts[c]);
+        cpg_lwr lwr;
+        CPG_ENSURE_OK(cpg_lwr_init(&lwr, &d, storage, sizeof storage / sizeof storage[0]));
+        const int64_t dc = lwr.dc, n = lwr.n_basis;
+        for (int32_t x = 0; x < CPG_TWO_PI; x += 7)
+        {
+            cpg_lwr_basis basis;
+            CPG_ENSURE_OK(cpg_lwr_basis_eval(&lwr, x, &basis));
+            const int64_t k = (2 * (int64_t)x + dc) / (2 * dc) - lwr.n_half;
+            CPG_ENSURE(basis.k0 == (int)(((k % n) + n) % n));
+        }
+    }
+#endif
     return 0;
 }
 
@@ -886,6 +944,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_lwr_basis_same_as_direct);
     CPG_RUN(test_lwr_init_shared);
     CPG_RUN(test_lwr_predict_pair);
+    CPG_RUN(test_lwr_window_start);
     CPG_RUN(test_lwr_range_limits);
     CPG_RUN(test_lwr_basis_errors);
     CPG_RUN(test_lwr_null_arguments);
