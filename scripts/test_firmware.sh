@@ -75,7 +75,7 @@ echo "== firmware: flash budget of libcpg in the learning-capable images (record
 echo "   the M4F runtime image is gated with the other figures below)"
 # (m4 9,216 -> 10,300 B when sin/cos/exp moved into libcpg, image 3.8 KB smaller; m0 36,864 ->
 # 39,600 B for the inline Cortex-M0 fast paths cpg_mul_unit and cpg_recip, 2.3 KB; m4 10,300 ->
-# 10,700 B and m0 39,600 -> 41,200 B (10,522 and 40,372 B reached) when the tick lost its
+# 10,700 B and m0 39,600 -> 41,200 B (10,442 and 40,260 B reached) when the tick lost its
 # 41-entry activation buffer: the RLS update recomputes the kernels of its phase (cpg_lwr_update,
 # 0.4 KB on the M4F) and the cold paths moved out of line, for a tick stack under 512 B)
 for t in m4:10700 m0:41200; do
