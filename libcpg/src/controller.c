@@ -111,20 +111,15 @@ cpg_status cpg_controller_def_set_model(cpg_controller_def *def, int n_basis, cp
     return CPG_OK;
 }
 
-/* cpg_dmp_step through the kernel basis (the same result; the controller
- * uses the basis path only, see cpg_controller_init). The phase is on the
- * grid, r is the validated r0 and the window was checked: only the DMP step
- * can fail (a diverging model). */
+/* cpg_dmp_step on a regressor view (which may have no weights). The phase
+ * is on the grid and r is the validated r0: only the DMP step can fail (a
+ * diverging model). */
 static cpg_status controller_dmp_step(cpg_dmp *dmp, const cpg_lwr *lwr, const cpg_osc *osc,
                                       cpg_scalar dt)
 {
-    cpg_lwr_basis basis;
     cpg_scalar f = CPG_S(0.0); /* also the forcing term of zero weights (a view without w) */
     if (lwr->w != NULL)
-    {
-        (void)cpg_lwr_basis_eval(lwr, osc->phi, &basis);
-        (void)cpg_lwr_predict_basis(lwr, &basis, osc->r, &f);
-    }
+        (void)cpg_lwr_predict(lwr, osc->phi, osc->r, &f);
     return cpg_dmp_step_f(dmp, osc, f, dt);
 }
 
@@ -228,7 +223,8 @@ static cpg_status controller_probe(const cpg_controller_def *def, cpg_scalar cy[
 {
     cpg_lwr view;
     cpg_status s = cpg_lwr_init_view(&view, &def->lwr, NULL);
-    /* the tick evaluates kernels through cpg_lwr_basis only */
+    /* the kernel window bounds the tick's time (and the basis buffer of
+     * cpg_lwr_basis users): at most CPG_LWR_MAX_WINDOW kernels per phase */
     if (s == CPG_OK && 2 * view.n_half + 1 > CPG_LWR_MAX_WINDOW)
         s = CPG_ERR_ARG;
     for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
@@ -369,9 +365,14 @@ static cpg_status controller_check_sensors(const cpg_controller *ctl, const cpg_
     if (s == CPG_OK && ts.dt > ctl->def.dt_max)
 #endif
         s = CPG_ERR_ARG;
-    bool ok = true; /* one compare per value (a NaN fails it); the status only if one fails */
+    /* one compare per value (a NaN fails it), no branch per value; the status only if one fails */
+    bool ok = true;
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
-        ok = ok && cpg_abs(in->q[j]) <= ctl->def.q_limit && cpg_abs(in->qd[j]) <= CPG_VALUE_MAX;
+    {
+        const bool q_ok = cpg_abs(in->q[j]) <= ctl->def.q_limit;
+        const bool qd_ok = cpg_abs(in->qd[j]) <= CPG_VALUE_MAX;
+        ok = ok & q_ok & qd_ok;
+    }
     for (int j = 0; j < CPG_JOINT_COUNT && !ok; ++j)
     {
         s = cpg_status_worst(s, cpg_check_abs(in->q[j], ctl->def.q_limit));
@@ -380,9 +381,15 @@ static cpg_status controller_check_sensors(const cpg_controller *ctl, const cpg_
     return s;
 }
 
-/* Place every DMP on its limit cycle at the phase its leg is reset to. */
-static void controller_enter_walk(cpg_controller *ctl, int leg)
+/* The hand-over to the CPG: the touchdown of the leading leg is the CPG's
+ * first heel strike; every DMP is placed on its limit cycle at the phase its
+ * leg is reset to. */
+CPG_NOINLINE static cpg_status controller_enter_walk(cpg_controller *ctl, const cpg_sensors *in,
+                                                     cpg_output *out)
 {
+    const int leg = ctl->def.startup_leg;
+    cpg_gait_event ev;
+    const cpg_status s = cpg_gait_start(&ctl->gait, leg, in->contact, &ev);
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
         const int t = type_of(j);
@@ -391,13 +398,16 @@ static void controller_enter_walk(cpg_controller *ctl, int leg)
         ctl->teach_z[j] = ctl->cycle_z[t][ph];
     }
     ctl->mode = CPG_MODE_WALK;
+    out->heel_strike = ev.heel_strike;
+    return s;
 }
 
 /* Phase coupling: shift every phase by k_c dt clamp(dphi_r), dphi_r the
  * stance hip's tracking error over the slope of its pattern (q_des, qd_des of
  * the last tick; dq_des/dphi = qd_des / omega_hat). |shift| <= phase_error_max
  * <= pi because k_c dt <= 1; the legs stay pi apart. */
-static cpg_status controller_phase_couple(cpg_controller *ctl, const cpg_sensors *in, cpg_tstep ts)
+CPG_NOINLINE static cpg_status controller_phase_couple(cpg_controller *ctl, const cpg_sensors *in,
+                                                       cpg_tstep ts)
 {
     const cpg_controller_kept *d = &ctl->def;
     const int leg = ctl->gait.stance_leg;
@@ -457,7 +467,7 @@ static bool controller_startup_done(cpg_controller *ctl, const cpg_sensors *in)
 /* Start-up: minimum-jerk move to the heel-strike posture. Not computed on the
  * tick that hands over to the CPG (the CPG writes q_des then), which keeps that
  * tick, the longest, short. */
-static void controller_startup(const cpg_controller *ctl, cpg_output *out)
+CPG_NOINLINE static void controller_startup(const cpg_controller *ctl, cpg_output *out)
 {
     const cpg_controller_kept *d = &ctl->def;
     const int lead = d->startup_leg;
@@ -495,33 +505,31 @@ static void controller_startup(const cpg_controller *ctl, cpg_output *out)
 
 #if CPG_ONLINE_LEARNING
 /* Kinesthetic teaching of joint j: the measured motion is the demonstration;
- * the teacher is the joint's DMP (same def and offset) with its own z. */
-static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors *in, cpg_tstep ts,
-                                   const cpg_lwr_basis *basis)
+ * the teacher is the joint's DMP (same def and offset) with its own z,
+ * teach_z. The RLS update recomputes the kernels of the phase (no activation
+ * buffer on the stack; the same values as the prediction's). */
+static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors *in, cpg_tstep ts)
 {
     const int t = type_of(j);
     const cpg_scalar sign = ctl->def.sign[t];
-    cpg_scalar f_target;
-    cpg_dmp teacher = ctl->dmp[j];
-    teacher.z = ctl->teach_z[j];
-    cpg_status s = cpg_dmp_teach(&teacher, signed_by(sign, in->q[j]), signed_by(sign, in->qd[j]),
-                                 ctl->gait.omega_hat, ts.dt, &f_target);
-    ctl->teach_z[j] = teacher.z;
+    cpg_scalar f_target = CPG_S(0.0);
+    cpg_status s =
+        cpg_dmp_teach_z(&ctl->dmp[j], &ctl->teach_z[j], signed_by(sign, in->q[j]),
+                        signed_by(sign, in->qd[j]), ctl->gait.omega_hat, ts.dt, &f_target);
     /* round-robin (controller.h): this joint's slot of the learn_every ticks */
     if (s == CPG_OK && j % ctl->def.learn_every == ctl->learn_slot)
-        s = cpg_lwr_update_basis(&ctl->lwr[t], basis, ctl->gait.osc[j].r, f_target);
+        s = cpg_lwr_update(&ctl->lwr[t], ctl->gait.osc[j].phi, ctl->gait.osc[j].r, f_target);
     return s;
 }
 #else
-#define controller_teach(ctl, j, in, ts, basis) CPG_OK
+#define controller_teach(ctl, j, in, ts) CPG_OK
 #endif
 
 /* The CPG half of Fig. 2 for one tick: the network (heel strikes, phase
- * reset, frequency), then per joint the learned forcing term at its
- * oscillator's phase, the DMP step and the desired angle and velocity. The
- * hip and knee of a leg run at the same phase and their regressors have the
- * same kernels, so the kernels are evaluated once per leg (results bit for
- * bit those of cpg_dmp_step and cpg_lwr_update). */
+ * reset, frequency), then per leg the learned forcing terms of its hip and
+ * knee at their (shared) phase, kernels evaluated once (cpg_lwr_predict_pair),
+ * and per joint the DMP step and the desired angle and velocity. Results are
+ * bit for bit those of cpg_dmp_step and cpg_lwr_update. */
 static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg_tstep ts,
                                  cpg_output *out)
 {
@@ -536,47 +544,60 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
         out->t_step = ev.t_step;
         out->phi_before = ev.phi_before;
     }
-    cpg_lwr_basis basis;
-    bool have_basis = false;
-    for (int j = 0; j < CPG_JOINT_COUNT && s == CPG_OK; ++j)
+    /* every oscillator runs at omega_hat (cpg_gait): one phase advance for all four DMPs */
+    const cpg_scalar omega = ctl->gait.osc[CPG_JOINT_L_HIP].omega;
+    const cpg_scalar w_dt = cpg_tstep_mul(omega, ts);
+    for (int hip = CPG_JOINT_L_HIP; hip < CPG_JOINT_COUNT && s == CPG_OK; hip += 2)
     {
-        const int t = type_of(j);
-        const cpg_osc *osc = &ctl->gait.osc[j];
-        if (!have_basis || basis.phi_in != osc->phi)
+        const int knee = hip + 1; /* cpg_joint order: each leg's hip, then its knee */
+        const cpg_osc *oh = &ctl->gait.osc[hip], *ok = &ctl->gait.osc[knee];
+        cpg_scalar f[2] = {CPG_S(0.0), CPG_S(0.0)};
+        if (oh->phi == ok->phi) /* always, unless a caller moved one oscillator */
+            cpg_lwr_pair_eval(&ctl->lwr[CPG_TYPE_HIP], &ctl->lwr[CPG_TYPE_KNEE], oh->phi, oh->r,
+                              ok->r, f); /* one init, phases wrapped, r = r0 validated */
+        else /* wrapped phases, r = r0 validated: the predictions cannot fail */
         {
-            s = cpg_lwr_basis_eval(&ctl->lwr[t], osc->phi, &basis);
-            have_basis = s == CPG_OK;
+            (void)cpg_lwr_predict(&ctl->lwr[CPG_TYPE_HIP], oh->phi, oh->r, &f[0]);
+            (void)cpg_lwr_predict(&ctl->lwr[CPG_TYPE_KNEE], ok->phi, ok->r, &f[1]);
         }
-        cpg_scalar f = CPG_S(0.0);
-        if (s == CPG_OK)
-            s = cpg_lwr_predict_basis(&ctl->lwr[t], &basis, osc->r, &f);
-        if (s == CPG_OK)
-            s = cpg_dmp_step_f_ts(&ctl->dmp[j], osc, f, ts);
-        out->q_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].y);
-        out->qd_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].ydot);
-        if (CPG_ONLINE_LEARNING && s == CPG_OK && ctl->def.learn)
-            s = controller_teach(ctl, j, in, ts, &basis);
+        for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
+        {
+            const int j = hip + t;
+            const cpg_scalar om = ctl->gait.osc[j].omega;
+            s = cpg_dmp_step_wdt(&ctl->dmp[j], om, om == omega ? w_dt : cpg_tstep_mul(om, ts),
+                                 f[t]);
+            out->q_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].y);
+            out->qd_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].ydot);
+            if (CPG_ONLINE_LEARNING && s == CPG_OK && ctl->def.learn)
+                s = controller_teach(ctl, j, in, ts);
+        }
     }
     return s;
 }
 
 /* PD tracking of every joint, and the torque contract: a torque that is not
- * finite or beyond its joint's limit is a fault, never an output. */
-static cpg_status controller_track(cpg_controller *ctl, const cpg_sensors *in, cpg_output *out)
+ * finite or beyond its joint's limit is a fault, never an output. The sensors
+ * were checked (|q| <= q_limit, |qd| <= CPG_VALUE_MAX); a desired value beyond
+ * +-CPG_VALUE_MAX (a start-up move too fast for the range) is a fault. Out of
+ * line: its frame is not stacked under the on-line RLS update (Cortex-M0). */
+CPG_NOINLINE static cpg_status controller_track(cpg_controller *ctl, const cpg_sensors *in,
+                                                cpg_output *out)
 {
-    cpg_status s = CPG_OK;
-    for (int j = 0; j < CPG_JOINT_COUNT && s == CPG_OK; ++j)
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
-        s = cpg_pd_step(&ctl->pd[j], out->q_des[j], out->qd_des[j], in->q[j], in->qd[j],
-                        &out->torque[j]);
-        if (s == CPG_OK && !(cpg_abs(out->torque[j]) <= ctl->pd[j].def.tau_max))
-            s = CPG_ERR_NUMERIC;
+        if (!cpg_bounded(out->q_des[j]) || !cpg_bounded(out->qd_des[j]))
+            return CPG_ERR_NUMERIC;
+        out->torque[j] =
+            cpg_pd_law(&ctl->pd[j], out->q_des[j], out->qd_des[j], in->q[j], in->qd[j]);
+        if (!(cpg_abs(out->torque[j]) <= ctl->pd[j].def.tau_max))
+            return CPG_ERR_NUMERIC;
     }
-    return s;
+    return CPG_OK;
 }
 
 /* An error return: every output zero (torques included), no heel strike. */
-static cpg_status controller_fail(const cpg_controller *ctl, cpg_output *out, cpg_status s)
+CPG_NOINLINE static cpg_status controller_fail(const cpg_controller *ctl, cpg_output *out,
+                                               cpg_status s)
 {
     memset(out, 0, sizeof *out);
     out->heel_strike = CPG_LEG_NONE;
@@ -608,13 +629,7 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *raw, c
     }
     /* Fig. 2: start-up move or CPG -> desired angles -> PD -> torques */
     if (ctl->mode == CPG_MODE_STARTUP && controller_startup_done(ctl, in))
-    {
-        /* the touchdown of the leading leg is the CPG's first heel strike */
-        cpg_gait_event ev;
-        s = cpg_gait_start(&ctl->gait, ctl->def.startup_leg, in->contact, &ev);
-        controller_enter_walk(ctl, ctl->def.startup_leg);
-        out->heel_strike = ev.heel_strike;
-    }
+        s = controller_enter_walk(ctl, in, out);
     if (ctl->mode == CPG_MODE_STARTUP)
         controller_startup(ctl, out);
     else if (s == CPG_OK)
@@ -631,8 +646,9 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *raw, c
 #else
     ctl->time = cpg_add(ctl->time, ts.dt);
 #endif
-    ctl->learn_slot =
-        (uint8_t)(ctl->learn_slot + 1u == ctl->def.learn_every ? 0u : ctl->learn_slot + 1u);
+    if (CPG_ONLINE_LEARNING) /* the round-robin slot; a build without learning has none */
+        ctl->learn_slot =
+            (uint8_t)(ctl->learn_slot + 1u == ctl->def.learn_every ? 0u : ctl->learn_slot + 1u);
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
         out->phi[j] = ctl->gait.osc[j].phi;
     out->omega_hat = ctl->gait.omega_hat;

@@ -56,4 +56,43 @@ struct cpg_lwr_def;
 cpg_status cpg_lwr_init_view(struct cpg_lwr *lwr, const struct cpg_lwr_def *def,
                              const cpg_scalar *w);
 
+/// Keeps a cold path (start-up, faults) out of its caller, so the hot
+/// path's frame and code stay small; a hint only.
+#if defined(__GNUC__)
+#define CPG_NOINLINE __attribute__((noinline))
+#else
+#define CPG_NOINLINE
+#endif
+
+/// cpg_lwr_predict_pair without its checks, for a caller that guarantees
+/// them (the controller's tick: both regressors from one init with shared
+/// centres, phi in [0, 2pi) from its oscillators, r their validated r0):
+/// f[0], f[1] are the forcing terms of a and b [rad].
+void cpg_lwr_pair_eval(const struct cpg_lwr *a, const struct cpg_lwr *b, cpg_scalar phi,
+                       cpg_scalar ra, cpg_scalar rb, cpg_scalar f[2]);
+
+/* cpg_osc forward declaration (osc.h) */
+struct cpg_osc;
+/// cpg_osc_step_ts for a step the caller validated (cpg_tstep_check): no checks.
+void cpg_osc_advance(struct cpg_osc *osc, cpg_tstep ts);
+
+/* cpg_dmp and cpg_pd forward declarations for the tick-path steps below (dmp.h, pd.h) */
+struct cpg_dmp;
+struct cpg_pd;
+/// cpg_dmp_step_f_ts with the step's phase advance w_dt = cpg_tstep_mul(omega, ts)
+/// given (the controller's four DMPs share one) and without the step check
+/// (the caller validated ts): the same result [rad/s], [rad].
+cpg_status cpg_dmp_step_wdt(struct cpg_dmp *dmp, cpg_scalar omega, cpg_scalar w_dt, cpg_scalar f);
+/// The PD law of cpg_pd_step for inputs the caller knows to be within
+/// +-CPG_VALUE_MAX (no checks): updates the statistics, returns the torque [N m].
+cpg_scalar cpg_pd_law(struct cpg_pd *pd, cpg_scalar q_des, cpg_scalar qd_des, cpg_scalar q,
+                      cpg_scalar qd);
+/// cpg_dmp_teach on a teaching state z kept outside the DMP (the controller's
+/// on-line learning: the DMP's own y, z, ydot, f are not touched): the same
+/// target and the same z update from dmp's def and offset; on error *z and
+/// *f_target are unchanged. No NULL checks (internal).
+cpg_status cpg_dmp_teach_z(const struct cpg_dmp *dmp, cpg_scalar *z, cpg_scalar y_demo,
+                           cpg_scalar ydot_demo, cpg_scalar omega, cpg_scalar dt,
+                           cpg_scalar *f_target);
+
 #endif /* CPG_CORE_H */

@@ -410,7 +410,7 @@ static int test_lwr_update_run(void)
     CPG_ENSURE(memcmp(a.P, b.P, sizeof(cpg_scalar) * 3 * NB) == 0);
     CPG_ENSURE(a.n_updates == b.n_updates && a.n_skipped == b.n_skipped && a.n_updates > 0);
 #if !defined(CPG_FIXED_POINT) /* Q16.16 has no NaN */
-    tt[N - 1] = S(NAN);
+    tt[N - 1] = cpg_test_nan();
     const cpg_scalar w0 = b.w[0];
     const uint32_t u0 = b.n_updates;
     CPG_ENSURE_STATUS(cpg_lwr_update_run(&b, ph, rr, tt, N), CPG_ERR_NUMERIC);
@@ -623,6 +623,127 @@ static int test_lwr_basis_same_as_direct(void)
     return 0;
 }
 
+/* cpg_lwr_predict_pair (the controller's tick: hip and knee regressors of one
+ * leg, kernels evaluated once) against the independent basis path
+ * (cpg_lwr_basis_eval + cpg_lwr_predict_basis of each regressor), bit for bit,
+ * for shared and own centre tables and the Gaussian kernel; refusals leave
+ * both outputs as they were. */
+static int test_lwr_predict_pair(void)
+{
+    static cpg_scalar st_a[CPG_LWR_STORAGE_LEN(NB, 0)], st_b[CPG_LWR_SHARED_STORAGE_LEN(NB, 0)];
+    static cpg_scalar st_g[CPG_LWR_STORAGE_LEN(NB, 0)], st_h[CPG_LWR_STORAGE_LEN(NB, 0)];
+    cpg_lwr_def d = cpg_lwr_default_def();
+    d.learn = false;
+    cpg_lwr a, b, g, g2;
+    CPG_ENSURE_OK(cpg_lwr_init(&a, &d, st_a, CPG_LWR_STORAGE_LEN(NB, 0)));
+    CPG_ENSURE_OK(cpg_lwr_init_shared(&b, &d, st_b, CPG_LWR_SHARED_STORAGE_LEN(NB, 0), &a));
+    cpg_lwr_def dg = d;
+    dg.kernel = CPG_KERNEL_GAUSSIAN;
+    dg.h = S(43.9);
+    CPG_ENSURE_OK(cpg_lwr_init(&g, &dg, st_g, CPG_LWR_STORAGE_LEN(NB, 0)));
+    CPG_ENSURE_OK(cpg_lwr_init(&g2, &dg, st_h, CPG_LWR_STORAGE_LEN(NB, 0)));
+    cpg_scalar wa[2 * NB], wb[2 * NB];
+    for (int k = 0; k < 2 * NB; ++k)
+    {
+        wa[k] = S(0.4 * sin(0.7 * k) - 0.05);
+        wb[k] = S(0.3 * cos(1.3 * k) + 0.1);
+    }
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&a, wa, 2 * NB));
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&b, wb, 2 * NB));
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&g, wa, 2 * NB));
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&g2, wb, 2 * NB));
+    const cpg_lwr *pairs[2][2] = {{&a, &b}, {&g, &g2}};
+    for (int p = 0; p < 2; ++p)
+        for (int i = -400; i < 2400; ++i)
+        {
+            const cpg_scalar phi = S(0.00731 * i), ra = S(0.7), rb = S(0.35 + 0.0001 * i);
+            cpg_lwr_basis basis;
+            cpg_scalar fa = S(0.0), fb = S(0.0), ea = S(0.0), eb = S(0.0);
+            CPG_ENSURE_OK(cpg_lwr_predict_pair(pairs[p][0], pairs[p][1], phi, ra, rb, &fa, &fb));
+            CPG_ENSURE_OK(cpg_lwr_basis_eval(pairs[p][0], phi, &basis));
+            CPG_ENSURE_OK(cpg_lwr_predict_basis(pairs[p][0], &basis, ra, &ea));
+            CPG_ENSURE_OK(cpg_lwr_predict_basis(pairs[p][1], &basis, rb, &eb));
+            CPG_ENSURE(memcmp(&fa, &ea, sizeof fa) == 0 && memcmp(&fb, &eb, sizeof fb) == 0);
+        }
+    /* refusals: other kernels, a phase or an amplitude out of range; outputs unchanged */
+    const cpg_scalar keep = S(1.25);
+    cpg_scalar fa = keep, fb = keep;
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &g, S(1.0), S(0.7), S(0.7), &fa, &fb), CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(40000.0), S(0.7), S(0.7), &fa, &fb),
+                      CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), S(0.7), S(101.0), &fa, &fb),
+                      CPG_ERR_ARG);
+#if CPG_TEST_HAS_NAN
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), cpg_test_nan(), S(0.7), &fa, &fb),
+                      CPG_ERR_NUMERIC);
+#endif
+    /* each kernel property alone: N, the window (psi_min), h, the shape (h = 110 gives
+     * both shapes a window of 3 at N = 25) */
+    static cpg_scalar st_c[CPG_LWR_STORAGE_LEN(NB + 1, 0)];
+    cpg_lwr c, c2;
+    for (int k = 0; k < 4; ++k)
+    {
+        cpg_lwr_def da = d, dc = d;
+        if (k == 0)
+            dc.n_basis = NB + 1;
+        else if (k == 1)
+            dc.psi_min = S(0.3);
+        else if (k == 2)
+            dc.h = S(62.0);
+        else
+        {
+            da.h = S(110.0);
+            dc.h = S(110.0);
+            dc.kernel = CPG_KERNEL_GAUSSIAN;
+        }
+        CPG_ENSURE_OK(cpg_lwr_init(&c, &da, st_g, CPG_LWR_STORAGE_LEN(NB, 0)));
+        CPG_ENSURE_OK(cpg_lwr_init(&c2, &dc, st_c, CPG_LWR_STORAGE_LEN(NB + 1, 0)));
+        CPG_ENSURE(k < 2 || c.n_half == c2.n_half);
+        CPG_ENSURE(k != 1 || c.n_half != c2.n_half);
+        CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&c, &c2, S(1.0), S(0.7), S(0.7), &fa, &fb),
+                          CPG_ERR_ARG);
+    }
+    const long a0 = cpg_test_asserts;
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(NULL, &b, S(1.0), S(0.7), S(0.7), &fa, &fb),
+                      CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, NULL, S(1.0), S(0.7), S(0.7), &fa, &fb),
+                      CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), S(0.7), S(0.7), NULL, &fb), CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_lwr_predict_pair(&a, &b, S(1.0), S(0.7), S(0.7), &fa, NULL), CPG_ERR_ARG);
+    CPG_ENSURE(cpg_test_asserts == a0 + 4);
+    CPG_ENSURE(fa == keep && fb == keep);
+    return 0;
+}
+
+/* The first kernel of the window (cpg_lwr_basis.k0) is the nearest centre,
+ * floor((2 phi + dc) / (2 dc)), less n_half, modulo N: in fixed point exactly,
+ * over phases 7 LSB apart across [0, 2pi) for kernel counts from 2 to 256 (the
+ * Cortex-M0 build finds it without a division, lwr.c). */
+static int test_lwr_window_start(void)
+{
+#if defined(CPG_FIXED_POINT)
+    static const int counts[] = {2, 3, 7, 25, 50, 128, 256};
+    for (size_t c = 0; c < sizeof counts / sizeof counts[0]; ++c)
+    {
+        cpg_lwr_def d = cpg_lwr_default_def();
+        d.learn = false;
+        d.n_basis = counts[c];
+        d.h = S(2.5 * counts[c]);
+        cpg_lwr lwr;
+        CPG_ENSURE_OK(cpg_lwr_init(&lwr, &d, storage, sizeof storage / sizeof storage[0]));
+        const int64_t dc = lwr.dc, n = lwr.n_basis;
+        for (int32_t x = 0; x < CPG_TWO_PI; x += 7)
+        {
+            cpg_lwr_basis basis;
+            CPG_ENSURE_OK(cpg_lwr_basis_eval(&lwr, x, &basis));
+            const int64_t k = (2 * (int64_t)x + dc) / (2 * dc) - lwr.n_half;
+            CPG_ENSURE(basis.k0 == (int)(((k % n) + n) % n));
+        }
+    }
+#endif
+    return 0;
+}
+
 /* cpg_lwr_init_shared: a regressor on another's centre tables needs 5 N (2 N
  * without learning) elements and predicts as an independent one. */
 static int test_lwr_init_shared(void)
@@ -822,6 +943,8 @@ int main(int argc, char **argv)
     CPG_RUN(test_lwr_bad_inputs);
     CPG_RUN(test_lwr_basis_same_as_direct);
     CPG_RUN(test_lwr_init_shared);
+    CPG_RUN(test_lwr_predict_pair);
+    CPG_RUN(test_lwr_window_start);
     CPG_RUN(test_lwr_range_limits);
     CPG_RUN(test_lwr_basis_errors);
     CPG_RUN(test_lwr_null_arguments);
