@@ -402,6 +402,13 @@ CPG_NOINLINE static cpg_status controller_enter_walk(cpg_controller *ctl, const 
     return s;
 }
 
+/* Joint j's angle reading, a hip's less the level calibration's estimate (0 when it is
+ * off); no copy of the sensors, which would grow the tick's stack. */
+static cpg_scalar controller_q(const cpg_controller *ctl, const cpg_sensors *in, int j)
+{
+    return (j & 1) == 0 ? cpg_sub(in->q[j], ctl->hip_offset) : in->q[j]; /* L_HIP 0, R_HIP 2 */
+}
+
 /* Phase coupling: shift every phase by k_c dt clamp(dphi_r), dphi_r the
  * stance hip's tracking error over the slope of its pattern (q_des, qd_des of
  * the last tick; dq_des/dphi = qd_des / omega_hat). |shift| <= phase_error_max
@@ -418,7 +425,7 @@ CPG_NOINLINE static cpg_status controller_phase_couple(cpg_controller *ctl, cons
     const cpg_scalar slope_w = signed_by(sign, ctl->dmp[j].ydot); /* dq_des/dphi * omega_hat */
     if (cpg_abs(slope_w) < cpg_mul(CPG_S(0.05), ctl->gait.omega_hat))
         return CPG_OK; /* near a turning point the estimate is ill-conditioned */
-    const cpg_scalar err = cpg_sub(in->q[j], signed_by(sign, ctl->dmp[j].y));
+    const cpg_scalar err = cpg_sub(controller_q(ctl, in, j), signed_by(sign, ctl->dmp[j].y));
     const cpg_scalar dphi_r = cpg_clamp(cpg_div(cpg_mul(err, ctl->gait.omega_hat), slope_w),
                                         cpg_neg(d->phase_error_max), d->phase_error_max);
     return cpg_gait_shift_phase(&ctl->gait, cpg_tstep_mul(cpg_mul(d->phase_coupling, dphi_r), ts));
@@ -429,7 +436,7 @@ CPG_NOINLINE static cpg_status controller_phase_couple(cpg_controller *ctl, cons
  * thigh 1 and shank r: thigh angle from the downward vertical th = -q_hip (forward +),
  * shank sh = th - q_knee, foot (sin th + r sin sh, -(cos th + r cos sh)). Feet less than
  * 0.1 thigh lengths apart in x give no slope: the estimate is left as it is. */
-static void controller_level(cpg_controller *ctl, const cpg_sensors *in)
+CPG_NOINLINE static void controller_level(cpg_controller *ctl, const cpg_sensors *in)
 {
     const cpg_controller_kept *d = &ctl->def;
     if (d->level_gain <= CPG_S(0.0))
@@ -437,7 +444,7 @@ static void controller_level(cpg_controller *ctl, const cpg_sensors *in)
     cpg_scalar dx = CPG_S(0.0), dy = CPG_S(0.0);
     for (int j = CPG_JOINT_L_HIP; j <= CPG_JOINT_R_HIP; j += 2)
     {
-        const cpg_scalar th = cpg_neg(in->q[j]);
+        const cpg_scalar th = cpg_neg(controller_q(ctl, in, j));
         const cpg_scalar sh = cpg_sub(th, in->q[j + 1]);
         const cpg_scalar x = cpg_add(cpg_sin(th), cpg_mul(d->level_shank_ratio, cpg_sin(sh)));
         const cpg_scalar y = cpg_add(cpg_cos(th), cpg_mul(d->level_shank_ratio, cpg_cos(sh)));
@@ -514,7 +521,7 @@ static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors
     const cpg_scalar sign = ctl->def.sign[t];
     cpg_scalar f_target = CPG_S(0.0);
     cpg_status s =
-        cpg_dmp_teach_z(&ctl->dmp[j], &ctl->teach_z[j], signed_by(sign, in->q[j]),
+        cpg_dmp_teach_z(&ctl->dmp[j], &ctl->teach_z[j], signed_by(sign, controller_q(ctl, in, j)),
                         signed_by(sign, in->qd[j]), ctl->gait.omega_hat, ts.dt, &f_target);
     /* round-robin (controller.h): this joint's slot of the learn_every ticks */
     if (s == CPG_OK && j % ctl->def.learn_every == ctl->learn_slot)
@@ -539,7 +546,6 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
         s = controller_phase_couple(ctl, in, ts);
     if (s == CPG_OK && ev.heel_strike != CPG_LEG_NONE)
     {
-        controller_level(ctl, in);
         out->heel_strike = ev.heel_strike;
         out->t_step = ev.t_step;
         out->phi_before = ev.phi_before;
@@ -587,8 +593,8 @@ CPG_NOINLINE static cpg_status controller_track(cpg_controller *ctl, const cpg_s
     {
         if (!cpg_bounded(out->q_des[j]) || !cpg_bounded(out->qd_des[j]))
             return CPG_ERR_NUMERIC;
-        out->torque[j] =
-            cpg_pd_law(&ctl->pd[j], out->q_des[j], out->qd_des[j], in->q[j], in->qd[j]);
+        out->torque[j] = cpg_pd_law(&ctl->pd[j], out->q_des[j], out->qd_des[j],
+                                    controller_q(ctl, in, j), in->qd[j]);
         if (!(cpg_abs(out->torque[j]) <= ctl->pd[j].def.tau_max))
             return CPG_ERR_NUMERIC;
     }
@@ -613,11 +619,7 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *raw, c
         ctl->mode == CPG_MODE_FAULT ? CPG_ERR_STATE : controller_check_sensors(ctl, raw, ts);
     if (s != CPG_OK)
         return controller_fail(ctl, out, s); /* the state is unchanged */
-    /* the hip readings less the level calibration's estimate (0 when it is off) */
-    cpg_sensors corrected = *raw;
-    corrected.q[CPG_JOINT_L_HIP] = cpg_sub(raw->q[CPG_JOINT_L_HIP], ctl->hip_offset);
-    corrected.q[CPG_JOINT_R_HIP] = cpg_sub(raw->q[CPG_JOINT_R_HIP], ctl->hip_offset);
-    const cpg_sensors *in = &corrected;
+    const cpg_sensors *in = raw;
     out->heel_strike = CPG_LEG_NONE;
     out->t_step = CPG_S(0.0);
     out->phi_before = CPG_S(0.0);
@@ -632,10 +634,17 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *raw, c
         s = controller_enter_walk(ctl, in, out);
     if (ctl->mode == CPG_MODE_STARTUP)
         controller_startup(ctl, out);
-    else if (s == CPG_OK)
+    bool struck = false; /* a heel strike of the network this tick */
+    if (ctl->mode != CPG_MODE_STARTUP && s == CPG_OK)
+    {
+        const uint32_t steps = ctl->gait.steps;
         s = controller_cpg(ctl, in, ts, out);
+        struck = ctl->gait.steps != steps;
+    }
     if (s == CPG_OK)
         s = controller_track(ctl, in, out);
+    if (s == CPG_OK && struck)
+        controller_level(ctl, in); /* for the next tick: this one used the estimate before */
     if (s != CPG_OK)
     {
         ctl->mode = CPG_MODE_FAULT; /* the inputs were valid: the state went bad, safe stop */
