@@ -78,7 +78,9 @@ echo "   the M4F runtime image is gated with the other figures below)"
 # 10,700 B and m0 39,600 -> 41,200 B (10,442 and 40,260 B reached) when the tick lost its
 # 41-entry activation buffer: the RLS update recomputes the kernels of its phase (cpg_lwr_update,
 # 0.4 KB on the M4F) and the cold paths moved out of line, for a tick stack under 512 B)
-for t in m4:10700 m0:41200; do
+# (issue 12, the hip level calibration: m4 10,700 -> 11,210, m0 41,200 -> 43,216 B, the
+# measured 10,990 / 42,368 B plus 2 %)
+for t in m4:11210 m0:43216; do
   IFS=: read -r core budget <<<"$t"
   fl=$("$PY" firmware_stub/tools/mapsize.py $B/$core/firmware_stub/cpg_fw.map | awk '{print $12}')
   if [ "$fl" -le "$budget" ]; then echo "$core: libcpg flash $fl B <= budget $budget B"
