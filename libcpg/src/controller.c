@@ -26,10 +26,20 @@ static int leg_of(int joint)
     return joint < CPG_JOINT_R_HIP ? CPG_LEG_LEFT : CPG_LEG_RIGHT;
 }
 
-/* sign v for a robot sign of +1 or -1: the product, exactly, without a multiply */
-static cpg_scalar signed_by(cpg_scalar sign, cpg_scalar v)
+/* sign v for a robot sign of -1 (neg) or +1: the product, exactly, without a multiply */
+static cpg_scalar signed_by(bool neg, cpg_scalar v)
 {
-    return sign < CPG_S(0.0) ? cpg_neg(v) : v;
+    return neg ? cpg_neg(v) : v;
+}
+
+/* The DMP def of joint type t as given to init: dmp[t] (the left hip, the
+ * left knee) holds it since init but for y0 and z0; y0 is never read back
+ * (reset and the cycle pre-run set it), z0 is kept. */
+static cpg_dmp_def controller_dmp_def(const cpg_controller *ctl, int t)
+{
+    cpg_dmp_def dd = ctl->dmp[t].def;
+    dd.z0 = ctl->def.z0[t];
+    return dd;
 }
 
 size_t cpg_controller_storage_len(int n_basis, bool learn)
@@ -271,8 +281,8 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     memset(ctl, 0, sizeof *ctl);
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
     {
-        ctl->def.dmp[t] = def->dmp[t];
-        ctl->def.sign[t] = def->sign[t];
+        ctl->def.z0[t] = def->dmp[t].z0;
+        ctl->def.neg[t] = def->sign[t] < CPG_S(0.0);
         for (int i = 0; i < 2; ++i)
         {
             ctl->cycle_y[t][i] = cy[t][i];
@@ -282,7 +292,7 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     ctl->def.startup_duration = def->startup_duration;
     ctl->def.startup_knee_lift = def->startup_knee_lift;
     ctl->def.startup_timeout = def->startup_timeout;
-    ctl->def.startup_leg = def->startup_leg;
+    ctl->def.startup_leg = (uint8_t)def->startup_leg;
     ctl->def.phase_coupling = def->phase_coupling;
     ctl->def.phase_error_max = def->phase_error_max;
     ctl->def.q_limit = def->q_limit;
@@ -299,8 +309,12 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     (void)cpg_lwr_init_shared(&ctl->lwr[CPG_TYPE_KNEE], &def->lwr, storage + per, per_shared,
                               &ctl->lwr[CPG_TYPE_HIP]);
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
         if (def->weights[t] != NULL)
             (void)cpg_lwr_set_weights(&ctl->lwr[t], def->weights[t], n_w);
+        /* dmp[t] keeps the type's def (controller_dmp_def); reset places it */
+        (void)cpg_dmp_init(&ctl->dmp[t], &def->dmp[t], &ctl->lwr[t]);
+    }
     cpg_controller_reset(ctl);
     return CPG_OK;
 }
@@ -314,7 +328,7 @@ void cpg_controller_reset(cpg_controller *ctl)
     {
         const int t = type_of(j);
         const int ph = leg_of(j) == CPG_LEG_LEFT ? 0 : 1; /* gait starts left at 0, right at pi */
-        cpg_dmp_def dd = ctl->def.dmp[t];
+        cpg_dmp_def dd = controller_dmp_def(ctl, t);
         dd.y0 = ctl->cycle_y[t][ph];
         dd.z0 = ctl->cycle_z[t][ph];
         (void)cpg_dmp_init(&ctl->dmp[j], &dd, &ctl->lwr[t]);
@@ -394,11 +408,11 @@ CPG_NOINLINE static cpg_status controller_phase_couple(cpg_controller *ctl, cons
     if (leg == CPG_LEG_NONE || d->phase_coupling <= CPG_S(0.0))
         return CPG_OK;
     const int j = leg == CPG_LEG_LEFT ? CPG_JOINT_L_HIP : CPG_JOINT_R_HIP;
-    const cpg_scalar sign = d->sign[CPG_TYPE_HIP];
-    const cpg_scalar slope_w = signed_by(sign, ctl->dmp[j].ydot); /* dq_des/dphi * omega_hat */
+    const bool neg = d->neg[CPG_TYPE_HIP];
+    const cpg_scalar slope_w = signed_by(neg, ctl->dmp[j].ydot); /* dq_des/dphi * omega_hat */
     if (cpg_abs(slope_w) < cpg_mul(CPG_S(0.05), ctl->gait.omega_hat))
         return CPG_OK; /* near a turning point the estimate is ill-conditioned */
-    const cpg_scalar err = cpg_sub(in->q[j], signed_by(sign, ctl->dmp[j].y));
+    const cpg_scalar err = cpg_sub(in->q[j], signed_by(neg, ctl->dmp[j].y));
     const cpg_scalar dphi_r = cpg_clamp(cpg_div(cpg_mul(err, ctl->gait.omega_hat), slope_w),
                                         cpg_neg(d->phase_error_max), d->phase_error_max);
     return cpg_gait_shift_phase(&ctl->gait, cpg_tstep_mul(cpg_mul(d->phase_coupling, dphi_r), ts));
@@ -443,7 +457,7 @@ CPG_NOINLINE static void controller_startup(const cpg_controller *ctl, cpg_outpu
     {
         const int t = type_of(j);
         const int ph = leg_of(j) == lead ? 0 : 1;
-        const cpg_scalar target = signed_by(d->sign[t], ctl->cycle_y[t][ph]);
+        const cpg_scalar target = signed_by(d->neg[t], ctl->cycle_y[t][ph]);
         const cpg_scalar span = cpg_sub(target, ctl->q_start[j]);
         cpg_scalar qd = cpg_add(ctl->q_start[j], cpg_mul(b, span));
         cpg_scalar qdd = cpg_mul(bd, span);
@@ -465,11 +479,11 @@ CPG_NOINLINE static void controller_startup(const cpg_controller *ctl, cpg_outpu
 static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors *in, cpg_tstep ts)
 {
     const int t = type_of(j);
-    const cpg_scalar sign = ctl->def.sign[t];
+    const bool neg = ctl->def.neg[t];
     cpg_scalar f_target = CPG_S(0.0);
     cpg_status s =
-        cpg_dmp_teach_z(&ctl->dmp[j], &ctl->teach_z[j], signed_by(sign, in->q[j]),
-                        signed_by(sign, in->qd[j]), ctl->gait.omega_hat, ts.dt, &f_target);
+        cpg_dmp_teach_z(&ctl->dmp[j], &ctl->teach_z[j], signed_by(neg, in->q[j]),
+                        signed_by(neg, in->qd[j]), ctl->gait.omega_hat, ts.dt, &f_target);
     /* round-robin (controller.h): this joint's slot of the learn_every ticks */
     if (s == CPG_OK && j % ctl->def.learn_every == ctl->learn_slot)
         s = cpg_lwr_update(&ctl->lwr[t], ctl->gait.osc[j].phi, ctl->gait.osc[j].r, f_target);
@@ -519,8 +533,8 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
             const cpg_scalar om = ctl->gait.osc[j].omega;
             s = cpg_dmp_step_wdt(&ctl->dmp[j], om, om == omega ? w_dt : cpg_tstep_mul(om, ts),
                                  f[t]);
-            out->q_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].y);
-            out->qd_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].ydot);
+            out->q_des[j] = signed_by(ctl->def.neg[t], ctl->dmp[j].y);
+            out->qd_des[j] = signed_by(ctl->def.neg[t], ctl->dmp[j].ydot);
             if (CPG_ONLINE_LEARNING && s == CPG_OK && ctl->def.learn)
                 s = controller_teach(ctl, j, in, ts);
         }
@@ -633,7 +647,8 @@ cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_s
     cpg_lwr view = ctl->lwr[type];
     view.w = (cpg_scalar *)(uintptr_t)w;
     cpg_scalar cy[2], cz[2];
-    cpg_status s = controller_find_cycle(ctl->gait.def.r0, &ctl->def.dmp[type], &view, cy, cz);
+    const cpg_dmp_def dd = controller_dmp_def(ctl, type);
+    cpg_status s = controller_find_cycle(ctl->gait.def.r0, &dd, &view, cy, cz);
     if (s == CPG_OK)
         s = cpg_lwr_set_weights(&ctl->lwr[type], w, n);
     if (s == CPG_OK)

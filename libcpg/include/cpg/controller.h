@@ -154,19 +154,22 @@ typedef struct cpg_controller_def
 } cpg_controller_def;
 
 /// The part of the def the controller keeps after init (the gait, lwr and pd
-/// defs live on in the modules, the weights in storage). Internal.
+/// defs live on in the modules, the DMP defs of the joint types in dmp[0] (hip)
+/// and dmp[1] (knee) but for z0, the weights in storage). Only what the tick,
+/// reset and cpg_controller_set_weights read; flags and small ranges narrowed.
+/// Internal.
 typedef struct cpg_controller_kept
 {
-    cpg_dmp_def dmp[CPG_TYPE_COUNT]; ///< Transformation systems (y0, z0 as given).
-    cpg_scalar sign[CPG_TYPE_COUNT]; ///< Robot sign per joint type [-].
+    cpg_scalar z0[CPG_TYPE_COUNT];   ///< The def's DMP z0 per type (start of the cycle pre-run) [rad].
     cpg_scalar startup_duration;     ///< [s]
     cpg_scalar startup_knee_lift;    ///< [rad]
     cpg_scalar startup_timeout;      ///< [s]
-    int startup_leg;                 ///< cpg_leg.
     cpg_scalar phase_coupling;       ///< [1/s]
     cpg_scalar phase_error_max;      ///< [rad]
     cpg_scalar q_limit;              ///< [rad]
     cpg_scalar dt_max;               ///< [s]
+    bool neg[CPG_TYPE_COUNT];        ///< Robot sign per joint type is -1 (else +1).
+    uint8_t startup_leg;             ///< cpg_leg.
     bool learn;                      ///< On-line learning.
     uint8_t learn_every;             ///< Ticks between two updates of one joint [-].
 } cpg_controller_kept;
