@@ -57,7 +57,13 @@
 #endif
 
 static cpg_controller fw_ctl;
-static cpg_scalar fw_storage[CPG_CONTROLLER_STORAGE_LEN(FW_N_BASIS, FW_LEARN)];
+/* the runtime images read the weights in place (const, in flash): storage
+ * holds only the centre tables; learning needs the weights in RAM */
+#if FW_LEARN
+static cpg_scalar fw_storage[CPG_CONTROLLER_STORAGE_LEN(FW_N_BASIS, 1)];
+#else
+static cpg_scalar fw_storage[CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(FW_N_BASIS)];
+#endif
 static volatile bool fw_done;
 
 /* per-tick measurement, SysTick counts */
@@ -129,11 +135,13 @@ static uint32_t fw_elapsed(uint32_t c0, uint32_t c1)
 static int fw_init(void)
 {
     cpg_controller_def def = cpg_controller_default_def();
-    /* kernels, DMP gains and weights as learned (copied by init) */
+    /* kernels, DMP gains and weights as learned (copied by init, or read in
+     * place by a runtime image) */
     const cpg_status sm = fw_model_apply(&def);
     if (sm != CPG_OK)
         return (int)sm;
     def.lwr.learn = FW_LEARN != 0;
+    def.weights_in_place = FW_LEARN == 0;
     def.phase_coupling = CPG_S(FW_PHASE_COUPLING);
     FW_STACK_BEGIN(FW_STACK_WINDOW);
     const cpg_status s =

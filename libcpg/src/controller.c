@@ -205,6 +205,10 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
         return CPG_ERR_ARG;
     if (d->learn_every != 1 && d->learn_every != 2 && d->learn_every != 4)
         return CPG_ERR_ARG;
+    /* weights read in place are read only: both given, no learning */
+    if (d->weights_in_place && (d->lwr.learn || d->weights[CPG_TYPE_HIP] == NULL ||
+                                d->weights[CPG_TYPE_KNEE] == NULL))
+        return CPG_ERR_ARG;
     return CPG_OK;
 }
 
@@ -266,7 +270,8 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     if (per == 0)
         return CPG_ERR_ARG;
     const size_t per_shared = CPG_LWR_SHARED_STORAGE_LEN(def->lwr.n_basis, def->lwr.learn);
-    if (storage_len < per + per_shared)
+    if (storage_len < (def->weights_in_place ? CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(def->lwr.n_basis)
+                                             : per + per_shared))
         return CPG_ERR_STORAGE;
 
     /* Validate everything first, into locals (the regressors as views of the
@@ -299,18 +304,33 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     ctl->def.dt_max = def->dt_max;
     ctl->def.learn = def->lwr.learn;
     ctl->def.learn_every = (uint8_t)def->learn_every;
+    ctl->def.weights_in_place = def->weights_in_place;
     /* validated above: these cannot fail */
     (void)cpg_gait_init(&ctl->gait, &def->gait);
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
         (void)cpg_pd_init(&ctl->pd[t], &def->pd[t]);
     /* the knee regressor reuses the hip's centre tables (same kernels) */
     const size_t n_w = 2u * (size_t)def->lwr.n_basis;
-    (void)cpg_lwr_init(&ctl->lwr[CPG_TYPE_HIP], &def->lwr, storage, per);
-    (void)cpg_lwr_init_shared(&ctl->lwr[CPG_TYPE_KNEE], &def->lwr, storage + per, per_shared,
-                              &ctl->lwr[CPG_TYPE_HIP]);
+    if (def->weights_in_place)
+    {
+        /* views of the def's weights (read only: no learning, set_weights
+         * refused) with the one centre table in storage */
+        cpg_lwr *const hip = &ctl->lwr[CPG_TYPE_HIP];
+        (void)cpg_lwr_init_view(hip, &def->lwr, def->weights[CPG_TYPE_HIP]);
+        (void)cpg_lwr_init_view(&ctl->lwr[CPG_TYPE_KNEE], &def->lwr, def->weights[CPG_TYPE_KNEE]);
+        cpg_lwr_set_centres(hip, storage, storage + def->lwr.n_basis);
+        ctl->lwr[CPG_TYPE_KNEE].cos_c = hip->cos_c;
+        ctl->lwr[CPG_TYPE_KNEE].sin_c = hip->sin_c;
+    }
+    else
+    {
+        (void)cpg_lwr_init(&ctl->lwr[CPG_TYPE_HIP], &def->lwr, storage, per);
+        (void)cpg_lwr_init_shared(&ctl->lwr[CPG_TYPE_KNEE], &def->lwr, storage + per, per_shared,
+                                  &ctl->lwr[CPG_TYPE_HIP]);
+    }
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
     {
-        if (def->weights[t] != NULL)
+        if (def->weights[t] != NULL && !def->weights_in_place)
             (void)cpg_lwr_set_weights(&ctl->lwr[t], def->weights[t], n_w);
         /* dmp[t] keeps the type's def (controller_dmp_def); reset places it */
         (void)cpg_dmp_init(&ctl->dmp[t], &def->dmp[t], &ctl->lwr[t]);
@@ -639,6 +659,8 @@ cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_s
     const size_t len = 2u * (size_t)ctl->lwr[type].n_basis;
     if (n < len)
         return CPG_ERR_STORAGE;
+    if (ctl->def.weights_in_place)
+        return CPG_ERR_STATE; /* the weights are the caller's, read only */
     const cpg_status st = cpg_check_values(w, (int)len);
     if (st != CPG_OK)
         return st;

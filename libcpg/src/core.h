@@ -55,6 +55,9 @@ struct cpg_lwr_def;
 /// the def as cpg_lwr_init does.
 cpg_status cpg_lwr_init_view(struct cpg_lwr *lwr, const struct cpg_lwr_def *def,
                              const cpg_scalar *w);
+/// Give a regressor (a view) its centre tables cos c_k, sin c_k (N each),
+/// filled as cpg_lwr_init fills its own.
+void cpg_lwr_set_centres(struct cpg_lwr *lwr, cpg_scalar *cos_c, cpg_scalar *sin_c);
 
 /// Keeps a cold path (start-up, faults) out of its caller, so the hot
 /// path's frame and code stay small; a hint only.

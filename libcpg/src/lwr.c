@@ -146,17 +146,22 @@ static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scal
     }
     else
     {
-        lwr->cos_c = storage + 2 * n;
-        lwr->sin_c = storage + 3 * n;
+        cpg_lwr_set_centres(lwr, storage + 2 * n, storage + 3 * n);
         lwr->P = def->learn ? storage + 4 * n : NULL;
-        for (int k = 0; k < n; ++k)
-        {
-            cpg_scalar c = cpg_mul(cpg_from_int(k), lwr->dc);
-            cpg_sincos(c, &lwr->sin_c[k], &lwr->cos_c[k]);
-        }
     }
     cpg_lwr_reset(lwr);
     return CPG_OK;
+}
+
+void cpg_lwr_set_centres(cpg_lwr *lwr, cpg_scalar *cos_c, cpg_scalar *sin_c)
+{
+    lwr->cos_c = cos_c;
+    lwr->sin_c = sin_c;
+    for (int k = 0; k < lwr->n_basis; ++k)
+    {
+        cpg_scalar c = cpg_mul(cpg_from_int(k), lwr->dc);
+        cpg_sincos(c, &sin_c[k], &cos_c[k]);
+    }
 }
 
 cpg_status cpg_lwr_init_view(cpg_lwr *lwr, const cpg_lwr_def *def, const cpg_scalar *w)

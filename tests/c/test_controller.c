@@ -1192,6 +1192,70 @@ static int run_hash(bool learn, uint64_t *hash)
     return 0;
 }
 
+/* weights_in_place (a model in flash): the same outputs as the copying
+ * init bit for bit at every tick (start-up, walking, heel strikes), the
+ * regressors read the def's arrays (not changed), storage is the centre tables
+ * only; refused with learning, a NULL weights pointer or short storage (the
+ * controller byte for byte unchanged); set_weights is CPG_ERR_STATE. */
+static cpg_scalar ip_storage[CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(NB)];
+static int test_controller_weights_in_place(void)
+{
+    CPG_ENSURE_OK(fit_weights());
+    cpg_controller_def d = walk_def(false);
+    d.startup_duration = S(0.3);
+    cpg_controller a, b;
+    CPG_ENSURE_OK(cpg_controller_init(&a, &d, storage, sizeof storage / sizeof storage[0]));
+    d.weights_in_place = true;
+    CPG_ENSURE_OK(cpg_controller_init(&b, &d, ip_storage, CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(NB)));
+    CPG_ENSURE(sizeof ip_storage == 2u * NB * sizeof(cpg_scalar));
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+        CPG_ENSURE(b.lwr[t].w == w_fit[t] && memcmp(a.lwr[t].w, w_fit[t], sizeof w_fit[t]) == 0);
+    cpg_scalar w_copy[CPG_TYPE_COUNT][2 * NB];
+    memcpy(w_copy, w_fit, sizeof w_copy);
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output oa, ob;
+    for (long i = 0; i < 4000; ++i)
+    {
+        contacts(i + (i / 1000) * 13, in.contact);
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        {
+            in.q[j] = S(0.3 * sin(0.013 * (double)i + j));
+            in.qd[j] = S(0.3 * 0.013 / DT * cos(0.013 * (double)i + j));
+        }
+        CPG_ENSURE_OK(cpg_controller_tick(&a, &in, S(DT), &oa));
+        CPG_ENSURE_OK(cpg_controller_tick(&b, &in, S(DT), &ob));
+        CPG_ENSURE(memcmp(&oa, &ob, sizeof oa) == 0);
+    }
+    CPG_ENSURE(oa.mode == CPG_MODE_WALK && oa.steps > 5);
+    CPG_ENSURE(memcmp(w_copy, w_fit, sizeof w_copy) == 0);
+
+    /* set_weights: refused, nothing changes */
+    unsigned char before[sizeof b];
+    memcpy(before, &b, sizeof b);
+    CPG_ENSURE_STATUS(cpg_controller_set_weights(&b, CPG_TYPE_HIP, w_copy[0], 2 * NB),
+                      CPG_ERR_STATE);
+    CPG_ENSURE(memcmp(before, &b, sizeof b) == 0);
+
+    /* refusals of init: the controller and the storage unchanged */
+    cpg_scalar st_before[CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(NB)];
+    memcpy(st_before, ip_storage, sizeof ip_storage);
+    cpg_controller_def bad = d;
+    bad.lwr.learn = true;
+    CPG_ENSURE_STATUS(cpg_controller_init(&b, &bad, storage, sizeof storage / sizeof storage[0]),
+                      CPG_ERR_ARG);
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        bad = d;
+        bad.weights[t] = NULL;
+        CPG_ENSURE_STATUS(cpg_controller_init(&b, &bad, ip_storage, 2 * NB), CPG_ERR_ARG);
+    }
+    CPG_ENSURE_STATUS(cpg_controller_init(&b, &d, ip_storage, 2 * NB - 1), CPG_ERR_STORAGE);
+    CPG_ENSURE(memcmp(before, &b, sizeof b) == 0);
+    CPG_ENSURE(memcmp(st_before, ip_storage, sizeof ip_storage) == 0);
+    return 0;
+}
+
 /* Determinism: two fresh instances fed the same 10 000 ticks end in the same
  * state (no hidden global state, no uninitialised reads). The value itself
  * depends on the build (float vs Q16.16, libm), so it is printed, not stored. */
@@ -1278,5 +1342,6 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_online_learning);
     CPG_RUN(test_controller_round_robin_is_rls);
     CPG_RUN(test_controller_determinism);
+    CPG_RUN(test_controller_weights_in_place);
     return cpg_test_finish(cpg_failures);
 }

@@ -107,6 +107,8 @@ typedef enum cpg_mode
 /// knee's sharing the hip's centre tables.
 #define CPG_CONTROLLER_STORAGE_LEN(n_basis, learn)                                                 \
     (CPG_LWR_STORAGE_LEN(n_basis, learn) + CPG_LWR_SHARED_STORAGE_LEN(n_basis, learn))
+/// Caller storage with weights_in_place: only the centre tables cos c_k, sin c_k.
+#define CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(n_basis) ((size_t)(n_basis) * 2u)
 
 /// Sensor readings of one tick.
 typedef struct cpg_sensors
@@ -150,6 +152,10 @@ typedef struct cpg_controller_def
     cpg_scalar q_limit;         ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
     cpg_scalar dt_max;          ///< Largest accepted dt, > 0 [s].
     int learn_every; ///< On-line learning: ticks between two updates of one joint, 1, 2 or 4 [-].
+    bool weights_in_place;    ///< Read both weights arrays in place instead of copying them
+                              ///< into storage (a model in flash: they must outlive the
+                              ///< controller and not change); needs both non-NULL and learning
+                              ///< off; storage CPG_CONTROLLER_STORAGE_LEN_IN_PLACE. Default false.
     uint32_t internal_cookie; ///< Set by cpg_controller_default_def(); do not touch.
 } cpg_controller_def;
 
@@ -172,6 +178,7 @@ typedef struct cpg_controller_kept
     uint8_t startup_leg;             ///< cpg_leg.
     bool learn;                      ///< On-line learning.
     uint8_t learn_every;             ///< Ticks between two updates of one joint [-].
+    bool weights_in_place;           ///< The regressors read the def's weights in place.
 } cpg_controller_kept;
 
 /// The controller. Read the documented fields only.
@@ -204,12 +211,15 @@ CPG_API cpg_controller_def cpg_controller_default_def(void);
 /// bounded pre-run of 3 periods at 1000 steps each, on a regressor view that
 /// reads the def's weights in place and computes the kernel centres on the
 /// fly: no scratch, well under 1 KB of stack), and only then writes ctl,
-/// carves storage and copies the weights.
+/// carves storage and copies the weights (or, with weights_in_place, keeps
+/// the def's weight pointers: the same torques bit for bit, 2 N fewer
+/// storage elements per joint type).
 /// The tick evaluates the kernels once per leg for both regressors (as
 /// cpg_lwr_predict_pair, no activation buffer); the kernel window 2 n_half + 1
 /// must not exceed CPG_LWR_MAX_WINDOW (41; the default h = 2.5 N gives at most
 /// 13 for any N, h = 5.6 N at most 9), which bounds the tick's time.
-/// @return CPG_OK, CPG_ERR_ARG (also a window wider than CPG_LWR_MAX_WINDOW),
+/// @return CPG_OK, CPG_ERR_ARG (also a window wider than CPG_LWR_MAX_WINDOW,
+///         weights_in_place with a NULL weights pointer or with learning on),
 ///         CPG_ERR_STORAGE, CPG_ERR_NUMERIC; on error ctl and storage are unchanged.
 CPG_API cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *def,
                                        cpg_scalar *storage, size_t storage_len);
@@ -250,7 +260,8 @@ CPG_API cpg_status cpg_controller_tick_us(cpg_controller *ctl, const cpg_sensors
                                           uint32_t dt_us, cpg_output *out);
 /// Replace the learned weights of one joint type (2 n_basis values, each
 /// within +-CPG_VALUE_MAX) [rad]; on error nothing changes.
-/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE, CPG_ERR_NUMERIC.
+/// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE, CPG_ERR_NUMERIC, CPG_ERR_STATE
+///         (the controller reads its weights in place, weights_in_place).
 CPG_API cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_scalar *w,
                                               size_t n);
 /// Run n ticks over arrays of sensors (n) writing outputs (n): a batch entry
