@@ -37,7 +37,12 @@ static cpg_scalar signed_by(bool neg, cpg_scalar v)
  * (reset and the cycle pre-run set it), z0 is kept. */
 static cpg_dmp_def controller_dmp_def(const cpg_controller *ctl, int t)
 {
-    cpg_dmp_def dd = ctl->dmp[t].def;
+    const cpg_dmp_kept *k = &ctl->dmp[t].def;
+    cpg_dmp_def dd = cpg_dmp_default_def();
+    dd.alpha_z = k->alpha_z;
+    dd.beta_z = k->beta_z;
+    dd.y_m = k->y_m;
+    dd.target = (cpg_dmp_target)k->target;
     dd.z0 = ctl->def.z0[t];
     return dd;
 }
@@ -310,28 +315,30 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
         (void)cpg_pd_init(&ctl->pd[t], &def->pd[t]);
     /* the knee regressor reuses the hip's centre tables (same kernels) */
-    const size_t n_w = 2u * (size_t)def->lwr.n_basis;
-    if (def->weights_in_place)
+    /* Views of the def's weights sharing one centre table (the layout of
+     * cpg_lwr_init and cpg_lwr_init_shared: hip w, cos, sin, P; knee w, P);
+     * with weights_in_place they stay views (read only: no learning,
+     * set_weights refused) and storage holds the tables only; otherwise each
+     * gets its weights (and P) in storage and a copy of the def's weights. */
+    const int n = def->lwr.n_basis;
+    cpg_lwr *const hip = &ctl->lwr[CPG_TYPE_HIP], *const knee = &ctl->lwr[CPG_TYPE_KNEE];
+    (void)cpg_lwr_init_view(hip, &def->lwr, def->weights[CPG_TYPE_HIP]);
+    (void)cpg_lwr_init_view(knee, &def->lwr, def->weights[CPG_TYPE_KNEE]);
+    cpg_scalar *const tables = def->weights_in_place ? storage : storage + 2 * n;
+    cpg_lwr_set_centres(hip, tables, tables + n);
+    knee->cos_c = hip->cos_c;
+    knee->sin_c = hip->sin_c;
+    if (!def->weights_in_place)
     {
-        /* views of the def's weights (read only: no learning, set_weights
-         * refused) with the one centre table in storage */
-        cpg_lwr *const hip = &ctl->lwr[CPG_TYPE_HIP];
-        (void)cpg_lwr_init_view(hip, &def->lwr, def->weights[CPG_TYPE_HIP]);
-        (void)cpg_lwr_init_view(&ctl->lwr[CPG_TYPE_KNEE], &def->lwr, def->weights[CPG_TYPE_KNEE]);
-        cpg_lwr_set_centres(hip, storage, storage + def->lwr.n_basis);
-        ctl->lwr[CPG_TYPE_KNEE].cos_c = hip->cos_c;
-        ctl->lwr[CPG_TYPE_KNEE].sin_c = hip->sin_c;
+        const bool learn = def->lwr.learn;
+        cpg_lwr_attach(hip, storage, learn ? storage + 4 * n : NULL);
+        cpg_lwr_attach(knee, storage + per, learn ? storage + per + 2 * n : NULL);
     }
-    else
-    {
-        (void)cpg_lwr_init(&ctl->lwr[CPG_TYPE_HIP], &def->lwr, storage, per);
-        (void)cpg_lwr_init_shared(&ctl->lwr[CPG_TYPE_KNEE], &def->lwr, storage + per, per_shared,
-                                  &ctl->lwr[CPG_TYPE_HIP]);
-    }
+    const size_t n_w = sizeof(cpg_scalar) * 2u * (size_t)n;
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
     {
-        if (def->weights[t] != NULL && !def->weights_in_place)
-            (void)cpg_lwr_set_weights(&ctl->lwr[t], def->weights[t], n_w);
+        if (def->weights[t] != NULL && !def->weights_in_place) /* validated by the probe */
+            memcpy(ctl->lwr[t].w, def->weights[t], n_w);
         /* dmp[t] keeps the type's def (controller_dmp_def); reset places it */
         (void)cpg_dmp_init(&ctl->dmp[t], &def->dmp[t], &ctl->lwr[t]);
     }
@@ -354,8 +361,8 @@ void cpg_controller_reset(cpg_controller *ctl)
         (void)cpg_dmp_init(&ctl->dmp[j], &dd, &ctl->lwr[t]);
         ctl->teach_z[j] = dd.z0;
         /* pd[0] and pd[1] (L hip, L knee) hold the hip and knee gains since init */
-        const cpg_pd_def pd = ctl->pd[t].def;
-        (void)cpg_pd_init(&ctl->pd[j], &pd);
+        ctl->pd[j].def = ctl->pd[t].def;
+        cpg_pd_reset(&ctl->pd[j]);
         ctl->q_start[j] = CPG_S(0.0);
     }
     ctl->time = CPG_S(0.0);

@@ -58,6 +58,10 @@ cpg_status cpg_lwr_init_view(struct cpg_lwr *lwr, const struct cpg_lwr_def *def,
 /// Give a regressor (a view) its centre tables cos c_k, sin c_k (N each),
 /// filled as cpg_lwr_init fills its own.
 void cpg_lwr_set_centres(struct cpg_lwr *lwr, cpg_scalar *cos_c, cpg_scalar *sin_c);
+/// Give a view its own weights w (2 N, set to zero) and, to learn, P (3 N,
+/// set to p0 I; NULL: no learning): then it is the regressor cpg_lwr_init
+/// makes (the two inits and the controller's, one body).
+void cpg_lwr_attach(struct cpg_lwr *lwr, cpg_scalar *w, cpg_scalar *P);
 
 /// Keeps a cold path (start-up, faults) out of its caller, so the hot
 /// path's frame and code stay small; a hint only.

@@ -28,7 +28,12 @@ cpg_status cpg_dmp_init(cpg_dmp *dmp, const cpg_dmp_def *def, const cpg_lwr *lwr
         return s;
     if (def->target != CPG_DMP_TARGET_EXACT && def->target != CPG_DMP_TARGET_EQ8)
         return CPG_ERR_ARG;
-    dmp->def = *def;
+    dmp->def.alpha_z = def->alpha_z;
+    dmp->def.beta_z = def->beta_z;
+    dmp->def.y_m = def->y_m;
+    dmp->def.y0 = def->y0;
+    dmp->def.z0 = def->z0;
+    dmp->def.target = (uint8_t)def->target; /* validated above */
     dmp->lwr = lwr;
     cpg_dmp_reset(dmp);
     return CPG_OK;

@@ -45,7 +45,18 @@ cpg_status cpg_gait_init(cpg_gait *gait, const cpg_gait_def *def)
     if ((def->meas_ratio_max != CPG_S(0.0) && def->meas_ratio_max <= CPG_S(1.0)) ||
         def->omega_max <= def->omega_min)
         return CPG_ERR_ARG;
-    gait->def = *def;
+    cpg_gait_kept *const k = &gait->def;
+    k->omega0 = def->omega0;
+    k->K = def->K;
+    k->r0 = def->r0;
+    k->mu = def->mu;
+    k->refractory_s = def->refractory_s;
+    k->min_swing_s = def->min_swing_s;
+    k->meas_ratio_max = def->meas_ratio_max;
+    k->omega_min = def->omega_min;
+    k->omega_max = def->omega_max;
+    k->adapt = def->adapt;
+    k->alternate = def->alternate;
     cpg_gait_reset(gait);
     return CPG_OK;
 }
@@ -54,7 +65,7 @@ void cpg_gait_reset(cpg_gait *gait)
 {
     if (gait == NULL)
         return;
-    const cpg_gait_def *d = &gait->def;
+    const cpg_gait_kept *d = &gait->def;
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
         cpg_osc_def od = cpg_osc_default_def();
@@ -84,7 +95,7 @@ void cpg_gait_reset(cpg_gait *gait)
 /* pi / t_step, clamped (see the header). t_step > 0. */
 static cpg_scalar gait_omega_meas(const cpg_gait *gait, cpg_scalar t_step)
 {
-    const cpg_gait_def *d = &gait->def;
+    const cpg_gait_kept *d = &gait->def;
     cpg_scalar w = cpg_div(CPG_PI, t_step);
     if (d->meas_ratio_max > CPG_S(0.0))
         w = cpg_clamp(w, cpg_div(gait->omega_hat, d->meas_ratio_max),

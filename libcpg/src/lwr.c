@@ -136,21 +136,27 @@ static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scal
 
     cpg_scalar *const cos_c = centres != NULL ? centres->cos_c : NULL;
     cpg_scalar *const sin_c = centres != NULL ? centres->sin_c : NULL;
-    (void)cpg_lwr_init_view(lwr, def, storage); /* the fields of every regressor (one copy) */
-    lwr->def.learn = def->learn;
+    (void)cpg_lwr_init_view(lwr, def, NULL); /* the fields of every regressor (one copy) */
     if (centres != NULL)
     {
         lwr->cos_c = cos_c; /* c_k = 2 pi k / N depends on N only */
         lwr->sin_c = sin_c;
-        lwr->P = def->learn ? storage + 2 * n : NULL;
+        cpg_lwr_attach(lwr, storage, def->learn ? storage + 2 * n : NULL);
     }
     else
     {
         cpg_lwr_set_centres(lwr, storage + 2 * n, storage + 3 * n);
-        lwr->P = def->learn ? storage + 4 * n : NULL;
+        cpg_lwr_attach(lwr, storage, def->learn ? storage + 4 * n : NULL);
     }
-    cpg_lwr_reset(lwr);
     return CPG_OK;
+}
+
+void cpg_lwr_attach(cpg_lwr *lwr, cpg_scalar *w, cpg_scalar *P)
+{
+    lwr->w = w;
+    lwr->P = P;
+    lwr->def.learn = P != NULL;
+    cpg_lwr_reset(lwr);
 }
 
 void cpg_lwr_set_centres(cpg_lwr *lwr, cpg_scalar *cos_c, cpg_scalar *sin_c)
@@ -172,7 +178,11 @@ cpg_status cpg_lwr_init_view(cpg_lwr *lwr, const cpg_lwr_def *def, const cpg_sca
     if (st != CPG_OK)
         return st;
     memset(lwr, 0, sizeof *lwr);
-    lwr->def = *def;
+    lwr->def.h = def->h;
+    lwr->def.psi_min = def->psi_min;
+    lwr->def.lambda = def->lambda;
+    lwr->def.p0 = def->p0;
+    lwr->def.kernel = (uint8_t)def->kernel; /* validated above */
     lwr->def.learn = false;
     lwr->n_basis = def->n_basis;
     lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(def->n_basis));

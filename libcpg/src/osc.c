@@ -26,7 +26,11 @@ cpg_status cpg_osc_init(cpg_osc *osc, const cpg_osc_def *def)
     s = cpg_status_worst(s, cpg_check_range(def->r_init, CPG_S(0.0), CPG_OSC_R_MAX));
     if (s != CPG_OK)
         return s;
-    osc->def = *def;
+    osc->def.omega = def->omega;
+    osc->def.r0 = def->r0;
+    osc->def.mu = def->mu;
+    osc->def.phi0 = def->phi0;
+    osc->def.r_init = def->r_init;
     cpg_osc_reset(osc);
     return CPG_OK;
 }

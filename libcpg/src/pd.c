@@ -22,7 +22,9 @@ cpg_status cpg_pd_init(cpg_pd *pd, const cpg_pd_def *def)
     s = cpg_status_worst(s, cpg_check_range(def->tau_max, CPG_PD_TAU_MIN, CPG_PD_TAU_MAX));
     if (s != CPG_OK)
         return s;
-    pd->def = *def;
+    pd->def.kp = def->kp;
+    pd->def.kd = def->kd;
+    pd->def.tau_max = def->tau_max;
     cpg_pd_reset(pd);
     return CPG_OK;
 }

@@ -56,7 +56,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     od.r_init = fz_scalar(&r, od.r_init);
     memset(&osc, 0, sizeof osc);
     UNCHANGED_IF_FAILED(osc, cpg_osc_init(&osc, &od));
-    if (osc.def.internal_cookie != CPG_COOKIE)
+    if (osc.def.mu <= CPG_S(0.0)) /* not initialised: an init keeps mu >= 1e-3 */
     {
         cpg_osc_def d2 = cpg_osc_default_def();
         FZ_CHECK(cpg_osc_init(&osc, &d2) == CPG_OK);
@@ -102,7 +102,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     pdd.tau_max = fz_scalar(&r, pdd.tau_max);
     memset(&pd, 0, sizeof pd);
     UNCHANGED_IF_FAILED(pd, cpg_pd_init(&pd, &pdd));
-    if (pd.def.internal_cookie != CPG_COOKIE)
+    if (pd.def.tau_max <= CPG_S(0.0)) /* not initialised: an init keeps tau_max >= 1e-3 */
     {
         cpg_pd_def d2 = cpg_pd_default_def();
         FZ_CHECK(cpg_pd_init(&pd, &d2) == CPG_OK);
@@ -119,7 +119,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     gd.adapt = (b & 16) == 0;
     memset(&gait, 0, sizeof gait);
     UNCHANGED_IF_FAILED(gait, cpg_gait_init(&gait, &gd));
-    if (gait.def.internal_cookie != CPG_COOKIE)
+    if (gait.def.omega0 <= CPG_S(0.0)) /* not initialised: an init keeps omega0 >= 1e-3 */
     {
         cpg_gait_def d2 = cpg_gait_default_def();
         FZ_CHECK(cpg_gait_init(&gait, &d2) == CPG_OK);

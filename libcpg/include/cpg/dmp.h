@@ -58,6 +58,17 @@ typedef struct cpg_dmp_def
     uint32_t internal_cookie; ///< Set by cpg_dmp_default_def(); do not touch.
 } cpg_dmp_def;
 
+/// What a transformation system keeps of its def (no cookie). Internal.
+typedef struct cpg_dmp_kept
+{
+    cpg_scalar alpha_z; ///< [-]
+    cpg_scalar beta_z;  ///< [-]
+    cpg_scalar y_m;     ///< Offset given at init [rad].
+    cpg_scalar y0;      ///< [rad]
+    cpg_scalar z0;      ///< [rad]
+    uint8_t target;     ///< cpg_dmp_target.
+} cpg_dmp_kept;
+
 /// One transformation system. Read the documented fields only.
 typedef struct cpg_dmp
 {
@@ -67,7 +78,7 @@ typedef struct cpg_dmp
     cpg_scalar f;       ///< Forcing term of the last step [rad].
     cpg_scalar y_m;     ///< Current offset [rad].
     const cpg_lwr *lwr; ///< Forcing-term regressor (not owned; may be shared).
-    cpg_dmp_def def;    ///< Copy of the def.
+    cpg_dmp_kept def;   ///< What init keeps of the def.
 } cpg_dmp;
 
 /// Defaults: alpha_z = 25, beta_z = 6.25, y_m = y0 = z0 = 0, exact target.

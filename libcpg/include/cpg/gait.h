@@ -90,6 +90,22 @@ typedef struct cpg_gait_event
     cpg_scalar phi_before; ///< Phase of the striking leg's hip oscillator before reset [rad].
 } cpg_gait_event;
 
+/// What the network keeps of its def (no cookie, flags packed). Internal.
+typedef struct cpg_gait_kept
+{
+    cpg_scalar omega0;         ///< [rad/s]
+    cpg_scalar K;              ///< [-]
+    cpg_scalar r0;             ///< [-]
+    cpg_scalar mu;             ///< [-]
+    cpg_scalar refractory_s;   ///< [s]
+    cpg_scalar min_swing_s;    ///< [s]
+    cpg_scalar meas_ratio_max; ///< [-]
+    cpg_scalar omega_min;      ///< [rad/s]
+    cpg_scalar omega_max;      ///< [rad/s]
+    bool adapt;                ///< Apply eq (19).
+    bool alternate;            ///< Only the swing foot can strike.
+} cpg_gait_kept;
+
 /// The network. Read the documented fields only.
 typedef struct cpg_gait
 {
@@ -106,7 +122,7 @@ typedef struct cpg_gait
     uint32_t strike_sub; ///< t_since_strike below one LSB [2^-28 s].
     uint32_t time_sub;   ///< time below one LSB [2^-28 s].
 #endif
-    cpg_gait_def def; ///< Copy of the def.
+    cpg_gait_kept def; ///< What init keeps of the def.
 } cpg_gait;
 
 /// Defaults as in the table above.

@@ -77,6 +77,17 @@ typedef struct cpg_lwr_def
     uint32_t internal_cookie; ///< Set by cpg_lwr_default_def(); do not touch.
 } cpg_lwr_def;
 
+/// What a regressor keeps of its def (n_basis is cpg_lwr.n_basis; no cookie). Internal.
+typedef struct cpg_lwr_kept
+{
+    cpg_scalar h;       ///< Kernel width parameter [-] or [1/rad^2].
+    cpg_scalar psi_min; ///< Activation threshold of learning [-].
+    cpg_scalar lambda;  ///< RLS forgetting factor [-].
+    cpg_scalar p0;      ///< Initial (and maximum) diagonal of P_k [-].
+    uint8_t kernel;     ///< Kernel shape (cpg_kernel).
+    bool learn;         ///< P_k kept.
+} cpg_lwr_kept;
+
 /// One regressor. Read the documented fields only.
 typedef struct cpg_lwr
 {
@@ -91,7 +102,7 @@ typedef struct cpg_lwr
     uint32_t n_skipped;   ///< Kernel updates skipped (psi < psi_min, or bad numerics) [-].
     uint32_t n_saturated; ///< Fixed point: updates skipped and batch kernels clamped at the range
                           ///< (always 0 in float) [-].
-    cpg_lwr_def def;      ///< Copy of the def.
+    cpg_lwr_kept def;     ///< What init keeps of the def.
 } cpg_lwr;
 
 /// Largest kernel window a cpg_lwr_basis holds (2 n_half + 1) [-].

@@ -52,6 +52,16 @@ typedef struct cpg_osc_def
     uint32_t internal_cookie; ///< Set by cpg_osc_default_def(); do not touch.
 } cpg_osc_def;
 
+/// What an oscillator keeps of its def, for reset (no cookie). Internal.
+typedef struct cpg_osc_kept
+{
+    cpg_scalar omega;  ///< [rad/s]
+    cpg_scalar r0;     ///< [-]
+    cpg_scalar mu;     ///< [-]
+    cpg_scalar phi0;   ///< [rad]
+    cpg_scalar r_init; ///< [-]
+} cpg_osc_kept;
+
 /// One phase oscillator. Read the documented fields only.
 typedef struct cpg_osc
 {
@@ -63,7 +73,7 @@ typedef struct cpg_osc
 #if defined(CPG_FIXED_POINT)
     uint32_t phi_sub; ///< Phase below one LSB, carried between steps [2^-44 rad].
 #endif
-    cpg_osc_def def; ///< Copy of the def (for reset).
+    cpg_osc_kept def; ///< What init keeps of the def (for reset).
 } cpg_osc;
 
 /// Default parameters (omega = 2pi/1.17 s, r0 = 1, mu = 1, phi0 = 0).

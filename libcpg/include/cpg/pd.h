@@ -34,13 +34,21 @@ typedef struct cpg_pd_def
     uint32_t internal_cookie; ///< Set by cpg_pd_default_def(); do not touch.
 } cpg_pd_def;
 
+/// What a tracker keeps of its def (no cookie). Internal.
+typedef struct cpg_pd_kept
+{
+    cpg_scalar kp;      ///< [N m/rad]
+    cpg_scalar kd;      ///< [N m s/rad]
+    cpg_scalar tau_max; ///< [N m]
+} cpg_pd_kept;
+
 /// One joint's tracker with its statistics.
 typedef struct cpg_pd
 {
     cpg_scalar tau;       ///< Last torque command [N m].
     cpg_scalar tau_peak;  ///< Largest |torque| requested before the clamp [N m].
     uint32_t n_saturated; ///< Ticks in which the limit was hit [-].
-    cpg_pd_def def;       ///< Copy of the def.
+    cpg_pd_kept def;      ///< What init keeps of the def.
 } cpg_pd;
 
 /// Defaults: the paper's hip gains (kp 8, kd 0.05), tau_max 3.
