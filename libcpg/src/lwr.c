@@ -60,6 +60,7 @@ size_t cpg_lwr_storage_len(int n_basis, bool learn)
 cpg_lwr_def cpg_lwr_default_def(void)
 {
     cpg_lwr_def d;
+    memset(&d, 0, sizeof d); /* the padding too: defs compare byte for byte */
     d.n_basis = 25;
     d.kernel = CPG_KERNEL_VON_MISES;
     d.h = CPG_S(62.5); /* 2.5 N, docs/paper.md 1.3 */
