@@ -211,8 +211,8 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
     if (d->learn_every != 1 && d->learn_every != 2 && d->learn_every != 4)
         return CPG_ERR_ARG;
     /* weights read in place are read only: both given, no learning */
-    if (d->weights_in_place && (d->lwr.learn || d->weights[CPG_TYPE_HIP] == NULL ||
-                                d->weights[CPG_TYPE_KNEE] == NULL))
+    if (d->weights_in_place &&
+        (d->lwr.learn || d->weights[CPG_TYPE_HIP] == NULL || d->weights[CPG_TYPE_KNEE] == NULL))
         return CPG_ERR_ARG;
     return CPG_OK;
 }

@@ -9,7 +9,7 @@ cpg_gait_def cpg_gait_default_def(void)
 {
     cpg_gait_def d;
     memset(&d, 0, sizeof d); /* the padding too: defs compare byte for byte */
-    d.omega0 = CPG_S(4.78); /* paper section V-B */
+    d.omega0 = CPG_S(4.78);  /* paper section V-B */
     d.K = CPG_S(0.5);
     d.adapt = true;
     d.r0 = CPG_S(1.0);

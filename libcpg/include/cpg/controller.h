@@ -108,7 +108,7 @@ typedef enum cpg_mode
 #define CPG_CONTROLLER_STORAGE_LEN(n_basis, learn)                                                 \
     (CPG_LWR_STORAGE_LEN(n_basis, learn) + CPG_LWR_SHARED_STORAGE_LEN(n_basis, learn))
 /// Caller storage with weights_in_place: only the centre tables cos c_k, sin c_k.
-#define CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(n_basis) ((size_t)(n_basis) * 2u)
+#define CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(n_basis) ((size_t)(n_basis)*2u)
 
 /// Sensor readings of one tick.
 typedef struct cpg_sensors
@@ -166,19 +166,19 @@ typedef struct cpg_controller_def
 /// Internal.
 typedef struct cpg_controller_kept
 {
-    cpg_scalar z0[CPG_TYPE_COUNT];   ///< The def's DMP z0 per type (start of the cycle pre-run) [rad].
-    cpg_scalar startup_duration;     ///< [s]
-    cpg_scalar startup_knee_lift;    ///< [rad]
-    cpg_scalar startup_timeout;      ///< [s]
-    cpg_scalar phase_coupling;       ///< [1/s]
-    cpg_scalar phase_error_max;      ///< [rad]
-    cpg_scalar q_limit;              ///< [rad]
-    cpg_scalar dt_max;               ///< [s]
-    bool neg[CPG_TYPE_COUNT];        ///< Robot sign per joint type is -1 (else +1).
-    uint8_t startup_leg;             ///< cpg_leg.
-    bool learn;                      ///< On-line learning.
-    uint8_t learn_every;             ///< Ticks between two updates of one joint [-].
-    bool weights_in_place;           ///< The regressors read the def's weights in place.
+    cpg_scalar z0[CPG_TYPE_COUNT]; ///< The def's DMP z0 per type (cycle pre-run start) [rad].
+    cpg_scalar startup_duration;   ///< [s]
+    cpg_scalar startup_knee_lift;  ///< [rad]
+    cpg_scalar startup_timeout;    ///< [s]
+    cpg_scalar phase_coupling;     ///< [1/s]
+    cpg_scalar phase_error_max;    ///< [rad]
+    cpg_scalar q_limit;            ///< [rad]
+    cpg_scalar dt_max;             ///< [s]
+    bool neg[CPG_TYPE_COUNT];      ///< Robot sign per joint type is -1 (else +1).
+    uint8_t startup_leg;           ///< cpg_leg.
+    bool learn;                    ///< On-line learning.
+    uint8_t learn_every;           ///< Ticks between two updates of one joint [-].
+    bool weights_in_place;         ///< The regressors read the def's weights in place.
 } cpg_controller_kept;
 
 /// The controller. Read the documented fields only.
