@@ -60,6 +60,7 @@ size_t cpg_lwr_storage_len(int n_basis, bool learn)
 cpg_lwr_def cpg_lwr_default_def(void)
 {
     cpg_lwr_def d;
+    memset(&d, 0, sizeof d); /* the padding too: defs compare byte for byte */
     d.n_basis = 25;
     d.kernel = CPG_KERNEL_VON_MISES;
     d.h = CPG_S(62.5); /* 2.5 N, docs/paper.md 1.3 */
@@ -136,27 +137,38 @@ static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scal
 
     cpg_scalar *const cos_c = centres != NULL ? centres->cos_c : NULL;
     cpg_scalar *const sin_c = centres != NULL ? centres->sin_c : NULL;
-    (void)cpg_lwr_init_view(lwr, def, storage); /* the fields of every regressor (one copy) */
-    lwr->def.learn = def->learn;
+    (void)cpg_lwr_init_view(lwr, def, NULL); /* the fields of every regressor (one copy) */
     if (centres != NULL)
     {
         lwr->cos_c = cos_c; /* c_k = 2 pi k / N depends on N only */
         lwr->sin_c = sin_c;
-        lwr->P = def->learn ? storage + 2 * n : NULL;
+        cpg_lwr_attach(lwr, storage, def->learn ? storage + 2 * n : NULL);
     }
     else
     {
-        lwr->cos_c = storage + 2 * n;
-        lwr->sin_c = storage + 3 * n;
-        lwr->P = def->learn ? storage + 4 * n : NULL;
-        for (int k = 0; k < n; ++k)
-        {
-            cpg_scalar c = cpg_mul(cpg_from_int(k), lwr->dc);
-            cpg_sincos(c, &lwr->sin_c[k], &lwr->cos_c[k]);
-        }
+        cpg_lwr_set_centres(lwr, storage + 2 * n, storage + 3 * n);
+        cpg_lwr_attach(lwr, storage, def->learn ? storage + 4 * n : NULL);
     }
-    cpg_lwr_reset(lwr);
     return CPG_OK;
+}
+
+void cpg_lwr_attach(cpg_lwr *lwr, cpg_scalar *w, cpg_scalar *P)
+{
+    lwr->w = w;
+    lwr->P = P;
+    lwr->def.learn = P != NULL;
+    cpg_lwr_reset(lwr);
+}
+
+void cpg_lwr_set_centres(cpg_lwr *lwr, cpg_scalar *cos_c, cpg_scalar *sin_c)
+{
+    lwr->cos_c = cos_c;
+    lwr->sin_c = sin_c;
+    for (int k = 0; k < lwr->n_basis; ++k)
+    {
+        cpg_scalar c = cpg_mul(cpg_from_int(k), lwr->dc);
+        cpg_sincos(c, &sin_c[k], &cos_c[k]);
+    }
 }
 
 cpg_status cpg_lwr_init_view(cpg_lwr *lwr, const cpg_lwr_def *def, const cpg_scalar *w)
@@ -167,7 +179,11 @@ cpg_status cpg_lwr_init_view(cpg_lwr *lwr, const cpg_lwr_def *def, const cpg_sca
     if (st != CPG_OK)
         return st;
     memset(lwr, 0, sizeof *lwr);
-    lwr->def = *def;
+    lwr->def.h = def->h;
+    lwr->def.psi_min = def->psi_min;
+    lwr->def.lambda = def->lambda;
+    lwr->def.p0 = def->p0;
+    lwr->def.kernel = (uint8_t)def->kernel; /* validated above */
     lwr->def.learn = false;
     lwr->n_basis = def->n_basis;
     lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(def->n_basis));
