@@ -7,8 +7,18 @@
  *    controller byte for byte unchanged;
  *  - a failing init or set_weights leaves the controller and the whole
  *    storage byte for byte unchanged.
- * Built for float and Q16.16 by scripts/fuzz.sh. */
+ * Built for float and Q16.16 by scripts/fuzz.sh.
+ *
+ * Cost: a successful init or set_weights pre-runs 3 limit-cycle periods
+ * (3000 DMP steps per joint type, controller.c), some 10 to 20 ticks' worth
+ * each, and a long input holds dozens of them. After FZ_MAX_RELOADS
+ * successful ones an input's init and set_weights bytes become ticks: a
+ * successful call replaces the defs or the weights wholesale, so a further
+ * one starts nothing the earlier ones did not, while the failing calls (the
+ * atomicity checks, cheap) stay unlimited. */
 #include "fuzz_input.h"
+
+#define FZ_MAX_RELOADS 2
 
 #define MAX_STORE CPG_CONTROLLER_STORAGE_LEN(CPG_LWR_MAX_BASIS, 1)
 #define MAX_W (2 * CPG_LWR_MAX_BASIS)
@@ -139,9 +149,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(&ctl, &good, sizeof ctl);
     memcpy(store, store_pristine, sizeof store);
     const size_t storage_len = MAX_STORE - (fz_u8(&r) & 3) * 1000u;
+    int reloads = 0; /* successful init and set_weights calls of this input */
     for (int op = 0; op < 300 && (r.n > 0 || op < 40); ++op)
     {
-        const uint8_t k = fz_u8(&r);
+        uint8_t k = fz_u8(&r);
+        if (reloads >= FZ_MAX_RELOADS && (k % 16 == 1 || k % 16 == 2))
+            k = 0;
         if (k % 16 == 1)
         {
             cpg_controller_def d = cpg_controller_default_def();
@@ -149,6 +162,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             memcpy(&ctl_copy, &ctl, sizeof ctl);
             memcpy(store_copy, store, sizeof store);
             const cpg_status s = cpg_controller_init(&ctl, &d, store, storage_len);
+            reloads += s == CPG_OK;
             if (s != CPG_OK)
             {
                 FZ_CHECK(s == CPG_ERR_ARG || s == CPG_ERR_NUMERIC || s == CPG_ERR_STORAGE);
@@ -162,7 +176,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             fz_weights(&r, w_fz[t], 2 * ctl.lwr[t].n_basis);
             memcpy(&ctl_copy, &ctl, sizeof ctl);
             memcpy(store_copy, store, sizeof store);
-            if (cpg_controller_set_weights(&ctl, t, w_fz[t], MAX_W) != CPG_OK)
+            const cpg_status s = cpg_controller_set_weights(&ctl, t, w_fz[t], MAX_W);
+            reloads += s == CPG_OK;
+            if (s != CPG_OK)
             {
                 FZ_CHECK(memcmp(&ctl, &ctl_copy, sizeof ctl) == 0);
                 FZ_CHECK(memcmp(store, store_copy, sizeof store) == 0);
