@@ -238,6 +238,36 @@ static int test_controller_startup(void)
     return 0;
 }
 
+/* A touchdown of the leading foot before half the start-up duration does not
+ * end the start-up (controller.h: it ends at the first touchdown after T/2):
+ * with the foot lifted at 0.05 s and down again at 0.1 s, the CPG takes over
+ * on the first tick at T/2 = 0.25 s (tick 256 at dt = 1/1024 s), the foot
+ * still down, not at the touchdown and not at the timeout (1 s). */
+static int test_controller_startup_early_touchdown(void)
+{
+    cpg_controller_def d = walk_def(false);
+    d.startup_duration = S(0.5);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output out;
+    int switched = -1;
+    for (int i = 0; i < 1100 && switched < 0; ++i)
+    {
+        in.contact[CPG_LEG_LEFT] = !(i >= 51 && i < 102);
+        in.contact[CPG_LEG_RIGHT] = true;
+        CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+        if (out.mode == CPG_MODE_WALK)
+        {
+            switched = i;
+            CPG_ENSURE(out.heel_strike == CPG_LEG_LEFT && out.steps == 1);
+        }
+    }
+    CPG_ENSURE(switched == 256);
+    return 0;
+}
+
 /* Sensor validation: NaN/inf, angles beyond q_limit, bad dt, NULL: an error
  * status, zero torques, and the controller (and its storage) unchanged. */
 static unsigned char snap[sizeof(cpg_controller) + sizeof storage];
@@ -472,6 +502,9 @@ static int test_controller_bad_defs(void)
     }
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_huge, 2 * NB),
                          CPG_ERR_ARG);
+    /* at r0 = 1 the forcing term of 30000 cos + 30000 sin reaches 42426 */
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_big, 2 * NB),
+                         CPG_ERR_NUMERIC);
     /* and init with them (at r0 = 100 the forcing term leaves the range) fails
      * without touching the controller struct */
     bad = d;
@@ -502,7 +535,7 @@ static int test_controller_bad_defs(void)
  * near a turning point of the hip pattern. Tolerance: float 2e-6 rad (a few
  * roundings of phases near 2 pi), Q16.16 4 LSB (the shift itself is ~4e-4
  * rad, 26 LSB, and the division by the slope rounds). */
-static int test_controller_phase_coupling(void)
+static int phase_coupling_on(int leg)
 {
 #if defined(CPG_FIXED_POINT)
     const double tol = 6e-5;
@@ -527,35 +560,35 @@ static int test_controller_phase_coupling(void)
     CPG_ENSURE_OK(cpg_controller_tick(&c0, &in, S(DT), &o0));
     CPG_ENSURE_OK(cpg_controller_tick(&c1, &in, S(DT), &o1));
     CPG_ENSURE(c1.gait.stance_leg == CPG_LEG_NONE && o0.phi[0] == o1.phi[0]);
-    /* a left heel strike (contacts of the synthetic walk, left first) */
+    /* walk (contacts of the synthetic walk: left strikes first, right at
+     * T_TICKS) up to the heel strike of leg */
     long i = 0;
-    for (; c1.gait.stance_leg == CPG_LEG_NONE; ++i)
+    for (; c1.gait.stance_leg != leg; ++i)
     {
         contacts(i, in.contact);
         CPG_ENSURE_OK(cpg_controller_tick(&c0, &in, S(DT), &o0));
         CPG_ENSURE_OK(cpg_controller_tick(&c1, &in, S(DT), &o1));
     }
-    CPG_ENSURE(c1.gait.stance_leg == CPG_LEG_LEFT);
     int shifted = 0, clamped = 0, skipped = 0;
     for (int n = 0; n < 300; ++n, ++i)
     {
-        contacts(i + 1, in.contact); /* keep the contacts of the walk (no new strike here) */
-        in.contact[0] = true;
-        in.contact[1] = false;
+        /* stance on leg, the other foot in the air (no new strike here) */
+        in.contact[leg] = true;
+        in.contact[1 - leg] = false;
         /* both controllers at the same phase and state: copy c1's into c0 */
         memcpy(st0, st1, sizeof st0);
         c0.gait = c1.gait;
         for (int j = 0; j < CPG_JOINT_COUNT; ++j)
             c0.dmp[j] = c1.dmp[j];
-        const int j = CPG_JOINT_L_HIP;
+        const int j = leg == CPG_LEG_LEFT ? CPG_JOINT_L_HIP : CPG_JOINT_R_HIP;
         const double sign = D(d1.sign[CPG_TYPE_HIP]);
         const double slope = sign * D(c1.dmp[j].ydot) / D(c1.gait.omega_hat); /* dq_des/dphi */
         const double delta = (n % 3 == 2) ? 2.0 : 0.05; /* every third tick beyond the clamp */
         in.q[j] = S(sign * D(c1.dmp[j].y) + slope * delta);
         CPG_ENSURE_OK(cpg_controller_tick(&c0, &in, S(DT), &o0));
         CPG_ENSURE_OK(cpg_controller_tick(&c1, &in, S(DT), &o1));
-        CPG_ENSURE(o1.heel_strike == CPG_LEG_NONE);
-        double dphi = D(o1.phi[0]) - D(o0.phi[0]);
+        CPG_ENSURE(o1.heel_strike == CPG_LEG_NONE && c1.gait.stance_leg == leg);
+        double dphi = D(o1.phi[j]) - D(o0.phi[j]);
         dphi -= 6.283185307179586 * floor(dphi / 6.283185307179586 + 0.5);
         double expect = 0.0;
         if (fabs(slope) >= 0.05 + 1e-3)
@@ -580,9 +613,17 @@ static int test_controller_phase_coupling(void)
         CPG_ENSURE_NEAR(legs, 3.141592653589793, 1e-6 * (n + 2));
 #endif
     }
-    printf("     coupled ticks: %d shifted, %d clamped, %d near a turning point\n", shifted,
-           clamped, skipped);
+    printf("     %s stance, coupled ticks: %d shifted, %d clamped, %d near a turning point\n",
+           leg == CPG_LEG_LEFT ? "left" : "right", shifted, clamped, skipped);
     CPG_ENSURE(shifted > 50 && clamped > 20 && skipped > 0);
+    return 0;
+}
+
+/* ... the same with either leg in stance (the coupling reads that leg's hip) */
+static int test_controller_phase_coupling(void)
+{
+    CPG_ENSURE(phase_coupling_on(CPG_LEG_LEFT) == 0);
+    CPG_ENSURE(phase_coupling_on(CPG_LEG_RIGHT) == 0);
     return 0;
 }
 
@@ -919,6 +960,11 @@ static int test_controller_run_batch(void)
     CPG_ENSURE(memcmp(&after_run, &ctl, sizeof ctl) == 0);
     for (int i = 0; i < BAD; ++i)
         CPG_ENSURE(memcmp(out_run[i].torque, out_tick[i].torque, sizeof out_run[i].torque) == 0);
+    /* zero ticks: CPG_OK, nothing written, the state unchanged */
+    memset(&out_run[0], 0xA5, sizeof out_run[0]);
+    const cpg_output untouched = out_run[0];
+    ENSURE_CTL_UNCHANGED(cpg_controller_run(&ctl, in, S(DT), 0, out_run), CPG_OK);
+    CPG_ENSURE(memcmp(&untouched, &out_run[0], sizeof untouched) == 0);
     return 0;
 }
 
@@ -1098,6 +1144,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_defaults);
     CPG_RUN(test_controller_walk_follows_pattern);
     CPG_RUN(test_controller_startup);
+    CPG_RUN(test_controller_startup_early_touchdown);
     CPG_RUN(test_controller_bad_sensors);
     CPG_RUN(test_controller_bad_defs);
     CPG_RUN(test_controller_def_set_model);

@@ -129,6 +129,79 @@ static int test_scalar_fixed_arithmetic(void)
     }
     return 0;
 }
+
+/* The whole raw range, rails and the split arithmetic's internal carries
+ * (Cortex-M0 variant) included: add, sub, mul_shift and div_shift against
+ * references written here, long double products (exact: 64-bit mantissa) and
+ * an int64 quotient rounded by its remainder. Operands: the edges below and
+ * seeded values of every bit length, both signs. */
+static int64_t sat_ref(long double x)
+{
+    if (x > (long double)CPG_SCALAR_MAX)
+        return CPG_SCALAR_MAX;
+    if (x < (long double)CPG_SCALAR_MIN)
+        return CPG_SCALAR_MIN;
+    return (int64_t)x;
+}
+
+static int64_t div_ref(int32_t a, int32_t b, int shift)
+{
+    if (b == 0)
+        return a > 0 ? CPG_SCALAR_MAX : (a < 0 ? CPG_SCALAR_MIN : 0);
+    const int64_t n = (int64_t)a * ((int64_t)1 << shift);
+    int64_t q = n / b, r = n % b;
+    const int64_t ar = r < 0 ? -r : r, ab = b < 0 ? -(int64_t)b : (int64_t)b;
+    if (2 * ar >= ab) /* ties away from zero */
+        q += ((n < 0) != (b < 0)) ? -1 : 1;
+    return sat_ref((long double)q);
+}
+
+static int test_scalar_fixed_full_range(void)
+{
+    enum
+    {
+        N_EDGE = 20,
+        N = 120
+    };
+    static const int32_t edge[N_EDGE] = {
+        0,          1,          2,          0x7FFF,     0x8000,      0xFFFF,      0x10000,
+        0x10001,    0x1FFFF,    0xB504F,    0x7FFF8000, 0x3FFFFFFF,  0x40000000,  0x7FFFFFFE,
+        INT32_MAX,  -1,         -0x8000,    -0x10000,   -INT32_MAX,  INT32_MIN};
+    int32_t v[N];
+    uint32_t r = 987654321u;
+    for (int i = 0; i < N; ++i)
+    {
+        if (i < N_EDGE)
+        {
+            v[i] = edge[i];
+            continue;
+        }
+        r = r * 1664525u + 1013904223u;
+        const int bits = (int)(r >> 27); /* 0..31 */
+        r = r * 1664525u + 1013904223u;
+        const uint32_t m = bits == 0 ? 0u : (r >> (32 - bits)) | (1u << (bits - 1));
+        v[i] = (int32_t)((i & 1) ? 0u - m : m);
+    }
+    static const int mshift[] = {1, 8, 15, 16, 17, 24, 31}, dshift[] = {0, 8, 15, 16, 17, 24, 31};
+    for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j)
+        {
+            const int32_t a = v[i], b = v[j];
+            CPG_ENSURE(cpg_add(a, b) == sat_ref((long double)a + (long double)b));
+            CPG_ENSURE(cpg_sub(a, b) == sat_ref((long double)a - (long double)b));
+            const long double p = (long double)a * (long double)b;
+            CPG_ENSURE(cpg_mul(a, b) == sat_ref(floorl(p / 65536.0L + 0.5L)));
+            for (size_t k = 0; k < sizeof mshift / sizeof mshift[0]; ++k)
+            {
+                const long double w = ldexpl(1.0L, mshift[k]);
+                CPG_ENSURE(cpg_mul_shift(a, b, mshift[k]) == sat_ref(floorl(p / w + 0.5L)));
+            }
+            for (size_t k = 0; k < sizeof dshift / sizeof dshift[0]; ++k)
+                CPG_ENSURE(cpg_div_shift(a, b, dshift[k]) == div_ref(a, b, dshift[k]));
+            CPG_ENSURE(cpg_is_saturated(a) == (a >= CPG_SCALAR_MAX || a == CPG_SCALAR_MIN));
+        }
+    return 0;
+}
 #endif
 
 int main(int argc, char **argv)
@@ -140,6 +213,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_scalar_sqrt_log_acos);
 #if defined(CPG_FIXED_POINT)
     CPG_RUN(test_scalar_fixed_arithmetic);
+    CPG_RUN(test_scalar_fixed_full_range);
 #endif
     return cpg_test_finish(cpg_failures);
 }

@@ -9,16 +9,19 @@
  *    storage byte for byte unchanged.
  * Built for float and Q16.16 by scripts/fuzz.sh.
  *
- * Cost: a successful init or set_weights pre-runs 3 limit-cycle periods
- * (3000 DMP steps per joint type, controller.c), some 10 to 20 ticks' worth
- * each, and a long input holds dozens of them. After FZ_MAX_RELOADS
- * successful ones an input's init and set_weights bytes become ticks: a
- * successful call replaces the defs or the weights wholesale, so a further
- * one starts nothing the earlier ones did not, while the failing calls (the
- * atomicity checks, cheap) stay unlimited. */
+ * Cost: an init or set_weights whose def and weights pass validation
+ * pre-runs 3 limit-cycle periods (3000 DMP steps per joint type,
+ * controller.c), the cost of hundreds of ticks, and a long input held dozens
+ * of them (88 % of the time in a long run, perf). So an input makes at most
+ * FZ_MAX_CALLS init and set_weights calls, of which at most FZ_MAX_RELOADS
+ * succeed; further such bytes are ticks. A successful call replaces the defs
+ * or the weights wholesale, so a later one starts no state the earlier ones
+ * could not, and the fuzzer still places the calls anywhere in the tick
+ * sequence (a failing call is checked against whatever state precedes it). */
 #include "fuzz_input.h"
 
 #define FZ_MAX_RELOADS 2
+#define FZ_MAX_CALLS 6
 
 #define MAX_STORE CPG_CONTROLLER_STORAGE_LEN(CPG_LWR_MAX_BASIS, 1)
 #define MAX_W (2 * CPG_LWR_MAX_BASIS)
@@ -149,12 +152,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(&ctl, &good, sizeof ctl);
     memcpy(store, store_pristine, sizeof store);
     const size_t storage_len = MAX_STORE - (fz_u8(&r) & 3) * 1000u;
-    int reloads = 0; /* successful init and set_weights calls of this input */
+    int calls = 0, reloads = 0; /* init and set_weights calls of this input, successful ones */
     for (int op = 0; op < 300 && (r.n > 0 || op < 40); ++op)
     {
         uint8_t k = fz_u8(&r);
-        if (reloads >= FZ_MAX_RELOADS && (k % 16 == 1 || k % 16 == 2))
-            k = 0;
+        if (k % 16 == 1 || k % 16 == 2)
+        {
+            if (calls >= FZ_MAX_CALLS || reloads >= FZ_MAX_RELOADS)
+                k = 0;
+            else
+                ++calls;
+        }
         if (k % 16 == 1)
         {
             cpg_controller_def d = cpg_controller_default_def();
