@@ -21,13 +21,17 @@ find $B -name '*.gcda' -delete
 ctest --test-dir $B -j2 --output-on-failure >/dev/null
 # one report per build of the library (gcovr 5 cannot merge the builds: some
 # functions sit at other lines under CPG_FIXED_POINT); the gcovr options drop
-# the compiler's exception and unreachable branches
+# the compiler's exception and unreachable branches. Only libcpg's lines count
+# (--filter); the inline functions of its public headers (scalar.h's
+# arithmetic) run in the library's objects and, called directly, in the
+# tests' objects of the same build, so both are read: a branch is covered if
+# either took it (the totals are the same either way).
 args=(--root . --filter 'libcpg/' --exclude-unreachable-branches --exclude-throw-branches)
 fail=0
 for v in float q16 q16m0; do
-  obj=$B/tests/CMakeFiles/cpg_test_$v.dir
-  gcovr "${args[@]}" --branches $obj > $B/branches_$v.txt
-  gcovr "${args[@]}" --json-summary $B/summary_$v.json $obj >/dev/null
+  obj=($B/tests/CMakeFiles/cpg_test_$v.dir $B/tests/CMakeFiles/test_*_$v.dir)
+  gcovr "${args[@]}" --branches "${obj[@]}" > $B/branches_$v.txt
+  gcovr "${args[@]}" --json-summary $B/summary_$v.json "${obj[@]}" >/dev/null
   echo "coverage ($v): branches not taken, by file and line:"
   awk '/^libcpg/ && NF > 4 {printf "  %-32s %s\n", $1, $5}' $B/branches_$v.txt
   python3 - "$B/summary_$v.json" "${gate[$v]}" "$v" <<'PYEOF' || fail=1

@@ -102,6 +102,48 @@ static int test_base_wrap(void)
     return 0;
 }
 
+/* ... and near every multiple of 2pi that the build can hold, where the turn
+ * count n = floor(x / P) of the wrap is one off and the correction steps act:
+ * Q16.16 (the raw k P_raw + d, |d| <= 2 LSB, over the whole raw range) is the
+ * exact integer remainder; float (a few ulp either side of the float nearest k
+ * P, |x| < 65536 and some beyond) is the double fmod reference within the
+ * tolerance above. */
+static int test_base_wrap_near_multiples(void)
+{
+#if defined(CPG_FIXED_POINT)
+    const int64_t P = CPG_TWO_PI;
+    const int64_t kmax = (int64_t)CPG_SCALAR_MAX / P;
+    for (int64_t k = -kmax; k <= kmax; ++k)
+        for (int64_t d = -2; d <= 2; ++d)
+        {
+            const int64_t x = k * P + d;
+            if (x < CPG_SCALAR_MIN || x > CPG_SCALAR_MAX)
+                continue;
+            const int64_t want = ((x % P) + P) % P;
+            CPG_ENSURE(cpg_wrap_2pi((cpg_scalar)x) == want);
+        }
+#else
+    const double P = D(CPG_TWO_PI);
+    for (long k = -10500; k <= 10500; ++k)
+    {
+        const float mid = (float)((double)k * P * (labs(k) > 10400 ? 40.0 : 1.0));
+        float x = mid;
+        for (int u = 0; u < 3; ++u)
+            x = nextafterf(x, -INFINITY);
+        for (int u = 0; u < 7; ++u, x = nextafterf(x, INFINITY))
+        {
+            const double w = D(cpg_wrap_2pi(x));
+            CPG_ENSURE(w >= 0.0 && w < P);
+            double ref = fmod((double)x, P);
+            if (ref < 0.0)
+                ref += P;
+            CPG_ENSURE_NEAR(cpg_test_wrap_pi(w - ref), 0.0, 1.2e-7 * fabs((double)x) + 1e-6);
+        }
+    }
+#endif
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     cpg_test_init(argc, argv);
@@ -110,5 +152,6 @@ int main(int argc, char **argv)
     CPG_RUN(test_base_build_report);
     CPG_RUN(test_base_conversion);
     CPG_RUN(test_base_wrap);
+    CPG_RUN(test_base_wrap_near_multiples);
     return cpg_test_finish(cpg_failures);
 }

@@ -88,6 +88,27 @@ static int test_scalar_sqrt_log_acos(void)
     return 0;
 }
 
+/* cpg_nearest_index is floor(x / step + 1/2): on a grid of x and steps where
+ * x / step is exact in both builds (steps of powers of two, x on a 1/64 grid),
+ * negative x and steps and the fixed build's long path (2 x + step beyond
+ * 32 bits) included; an index beyond the int range (float only) saturates. */
+static int test_scalar_nearest_index(void)
+{
+    static const double steps[] = {0.25, 1.0, 4.0, -1.0, 16384.0};
+    for (size_t k = 0; k < sizeof steps / sizeof steps[0]; ++k)
+        for (int i = -64 * 40; i <= 64 * 40; ++i)
+        {
+            const double x = (steps[k] > 1000.0 ? 512.0 : 1.0) * i / 64.0;
+            const double want = floor(x / steps[k] + 0.5);
+            CPG_ENSURE(cpg_nearest_index(S(x), S(steps[k])) == (int)want);
+        }
+#if !defined(CPG_FIXED_POINT)
+    CPG_ENSURE(cpg_nearest_index(1e10f, 1.0f) == INT32_MAX);
+    CPG_ENSURE(cpg_nearest_index(3e38f, 1e-30f) == INT32_MAX);
+#endif
+    return 0;
+}
+
 #if defined(CPG_FIXED_POINT)
 /* Saturation, never wrapping, and the rounding rules, against references
  * computed in double where they are exact. */
@@ -211,6 +232,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_scalar_sin_cos);
     CPG_RUN(test_scalar_exp);
     CPG_RUN(test_scalar_sqrt_log_acos);
+    CPG_RUN(test_scalar_nearest_index);
 #if defined(CPG_FIXED_POINT)
     CPG_RUN(test_scalar_fixed_arithmetic);
     CPG_RUN(test_scalar_fixed_full_range);

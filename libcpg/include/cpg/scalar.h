@@ -139,21 +139,14 @@ static inline cpg_scalar cpg_mul_shift(cpg_scalar a, cpg_scalar b, int shift)
         const uint32_t hh = ah * bh;
         if (hh < 0x8000u)
         {
+            /* u = floor((|a b| + h) / 2^16) < 2^32: the sum cannot wrap (see cpg_mul) */
             const uint32_t h = neg ? (1u << (shift - 1)) - 1u : 1u << (shift - 1);
-            uint32_t u = (hh << 16) + ((al * bl + (h & 0xFFFFu)) >> 16) + (h >> 16);
-            const uint32_t m1 = ah * bl, m2 = al * bh; /* each < 2^31 */
-            u += m1;
-            if (u >= m1)
-            {
-                u += m2;
-                if (u >= m2)
-                {
-                    const uint32_t r = u >> (shift - 16);
-                    if (r > 0x7FFFFFFFu)
-                        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
-                    return neg ? -(cpg_scalar)r : (cpg_scalar)r;
-                }
-            }
+            const uint32_t u = (hh << 16) + ((al * bl + (h & 0xFFFFu)) >> 16) + (h >> 16) +
+                               ah * bl + al * bh;
+            const uint32_t r = u >> (shift - 16);
+            if (r > 0x7FFFFFFFu)
+                return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
+            return neg ? -(cpg_scalar)r : (cpg_scalar)r;
         }
     }
 #endif
@@ -174,13 +167,13 @@ static inline cpg_scalar cpg_mul(cpg_scalar a, cpg_scalar b)
     const uint32_t hh = ah * bh;
     if (hh >= 0x8000u)
         return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
-    uint32_t r = (hh << 16) + ((al * bl + (neg ? 0x7FFFu : 0x8000u)) >> 16);
-    const uint32_t m1 = ah * bl, m2 = al * bh; /* each < 2^31 */
-    r += m1;
-    if (r < m1)
-        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
-    r += m2;
-    if (r < m2 || r > 0x7FFFFFFFu)
+    /* The sum is floor((|a b| + h) / 2^16) with h <= 2^30 and never wraps 32
+     * bits: with ah, bh >= 1, ah + bh <= hh + 1 <= 2^15, so |a b| <= hh 2^32 +
+     * (ah + bh)(2^16 - 1) 2^16 + (2^16 - 1)^2 <= 2^48 - 2^31 (with ah or bh = 0,
+     * |a b| < 2^31 2^16); each partial product is below 2^31. */
+    const uint32_t r = (hh << 16) + ((al * bl + (neg ? 0x7FFFu : 0x8000u)) >> 16) + ah * bl +
+                       al * bh;
+    if (r > 0x7FFFFFFFu)
         return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
     return neg ? -(cpg_scalar)r : (cpg_scalar)r;
 #else
@@ -372,7 +365,8 @@ static inline bool cpg_is_saturated(cpg_scalar a)
 
 /// Index of the multiple of step nearest to x, floor(x / step + 1/2), for
 /// x >= 0 and step > 0 [-]. The fixed build computes it exactly with one
-/// 32-bit integer division when 2 x + step fits 32 bits.
+/// 32-bit integer division when 2 x + step fits 32 bits; the float build
+/// gives INT32_MAX for an index beyond the int range.
 static inline int cpg_nearest_index(cpg_scalar x, cpg_scalar step)
 {
 #if defined(CPG_FIXED_POINT)
@@ -383,8 +377,8 @@ static inline int cpg_nearest_index(cpg_scalar x, cpg_scalar step)
     {
         /* q >= 1/2, so truncation is the floor (no floorf call) */
         const cpg_scalar q = cpg_add(cpg_div(x, step), CPG_S(0.5));
-        if (q < CPG_S(2147483520.0))
-            return (int)q;
+        /* the largest float below 2^31; a float beyond int does not convert */
+        return q < CPG_S(2147483520.0) ? (int)q : INT32_MAX;
     }
 #endif
     return cpg_floor_int(cpg_add(cpg_div(x, step), CPG_S(0.5)));
@@ -422,9 +416,10 @@ cpg_scalar cpg_wrap_2pi_general(cpg_scalar x)
     if (!(x > CPG_S(-65536.0) && x < CPG_S(65536.0)))
     {
         /* large |x|: fmodf is exact and avoids the int overflow of floorf's cast */
-        cpg_scalar m = fmodf(x, CPG_TWO_PI);
-        m = (m < CPG_S(0.0)) ? m + CPG_TWO_PI : m;
-        return (m >= CPG_TWO_PI) ? CPG_S(0.0) : m;
+        /* m + 2pi is exact, so below 2pi: m and 2pi are multiples of 2^-21
+         * (x of 2^-7 at |x| >= 2^16), and those below 8 are all floats */
+        const cpg_scalar m = fmodf(x, CPG_TWO_PI);
+        return (m < CPG_S(0.0)) ? m + CPG_TWO_PI : m;
     }
     cpg_scalar n = cpg_from_int(cpg_floor_int(cpg_div(x, CPG_TWO_PI)));
     cpg_scalar y = cpg_sub(x, cpg_mul(n, CPG_TWO_PI));
