@@ -264,12 +264,13 @@ static inline cpg_scalar cpg_wrap_2pi(cpg_scalar x)
     const cpg_scalar two_pi = CPG_S(6.28318530717959);
     if (x >= 0 && x < two_pi)
         return x; /* the common case: a phase that moved by one step */
-    /* 2^48 / two_pi (raw): n = floor(x / 2pi), exact or one too small */
+    /* 2^48 / two_pi (raw), rounded down by 0.17: n = floor(x / 2pi), exact or
+     * one too small (x > 0; for x < 0 the product errs upward by at most
+     * |x| 0.17 / 2^48 < 1.3e-6 turns, less than the 1 LSB = 2.4e-6 turns
+     * by which x can fall short of a multiple, so n is exact), so y >= 0 */
     const int64_t inv_two_pi_q48 = 683564997;
     const int64_t n = ((int64_t)x * inv_two_pi_q48) >> 48;
     int64_t y = (int64_t)x - n * (int64_t)two_pi;
-    if (y < 0)
-        y += two_pi;
     if (y >= two_pi)
         y -= two_pi;
     return (cpg_scalar)y;
