@@ -51,6 +51,11 @@ static int test_base_conversion(void)
     /* out of range saturates at +-32768, never wraps */
     CPG_ENSURE(cpg_scalar_to_float(cpg_scalar_from_float(1e6f)) > 32767.0f);
     CPG_ENSURE(cpg_scalar_to_float(cpg_scalar_from_float(-1e6f)) < -32767.0f);
+    /* scalar.h: NaN gives 0, infinities the rails, a subnormal 0 */
+    CPG_ENSURE(cpg_from_float(NAN) == 0 && cpg_from_float(-NAN) == 0);
+    CPG_ENSURE(cpg_from_float(INFINITY) == CPG_SCALAR_MAX);
+    CPG_ENSURE(cpg_from_float(-INFINITY) == CPG_SCALAR_MIN);
+    CPG_ENSURE(cpg_from_float(1e-40f) == 0 && cpg_from_float(-1e-40f) == 0);
 #endif
     return 0;
 }

@@ -138,6 +138,9 @@ static int test_lwr_kernel_shape(void)
         CPG_ENSURE_NEAR(D(a[k]), 1.0, TOL_PSI);
     }
     CPG_ENSURE_OK(cpg_lwr_activations(&lwr, S(0.05), a, NB));
+    /* a phase beyond +-CPG_VALUE_MAX (lwr.h) is refused, psi untouched */
+    CPG_ENSURE_UNCHANGED(a, sizeof a, cpg_lwr_activations(&lwr, S(32767.5), a, NB), CPG_ERR_ARG);
+    CPG_ENSURE_UNCHANGED(a, sizeof a, cpg_lwr_activations(&lwr, S(-32767.5), a, NB), CPG_ERR_ARG);
     CPG_ENSURE_OK(cpg_lwr_activations(&lwr, S(0.05 + 6.283185307179586), b, NB));
     for (int k = 0; k < NB; ++k)
         CPG_ENSURE_NEAR(D(a[k]), D(b[k]), TOL_PSI);
@@ -416,7 +419,11 @@ static int test_lwr_update_run(void)
     CPG_ENSURE_STATUS(cpg_lwr_update_run(&b, ph, rr, tt, N), CPG_ERR_NUMERIC);
     CPG_ENSURE(b.w[0] == w0 && b.n_updates == u0);
 #endif
-    CPG_ENSURE_STATUS(cpg_lwr_update_run(&b, NULL, rr, tt, N), CPG_ERR_ARG);
+    /* each NULL array: the assert, CPG_ERR_ARG, the regressor unchanged */
+    CPG_ENSURE_PROGRAMMER_ERROR(&b, sizeof b, cpg_lwr_update_run(&b, NULL, rr, tt, N), CPG_ERR_ARG);
+    CPG_ENSURE_PROGRAMMER_ERROR(&b, sizeof b, cpg_lwr_update_run(&b, ph, NULL, tt, N), CPG_ERR_ARG);
+    CPG_ENSURE_PROGRAMMER_ERROR(&b, sizeof b, cpg_lwr_update_run(&b, ph, rr, NULL, N), CPG_ERR_ARG);
+    CPG_ENSURE(b.n_updates == a.n_updates && memcmp(a.w, b.w, sizeof(cpg_scalar) * 2 * NB) == 0);
     d.learn = false;
     CPG_ENSURE_OK(cpg_lwr_init(&b, &d, storage2, CPG_LWR_STORAGE_LEN(NB, 0)));
     CPG_ENSURE_STATUS(cpg_lwr_update_run(&b, ph, rr, tt, 1), CPG_ERR_STATE);
@@ -637,6 +644,14 @@ static int test_lwr_init_shared(void)
     cpg_lwr_def d2 = d;
     d2.n_basis = NB + 1;
     CPG_ENSURE(cpg_lwr_init_shared(&shared, &d2, st, 5 * NB, &own) == CPG_ERR_ARG);
+    /* centres with their tables missing (not an initialised regressor) */
+    cpg_lwr bare = own;
+    bare.sin_c = NULL;
+    CPG_ENSURE_UNCHANGED(&shared, sizeof shared, cpg_lwr_init_shared(&shared, &d, st, 5 * NB, &bare),
+                         CPG_ERR_ARG);
+    bare.cos_c = NULL;
+    CPG_ENSURE_UNCHANGED(&shared, sizeof shared, cpg_lwr_init_shared(&shared, &d, st, 5 * NB, &bare),
+                         CPG_ERR_ARG);
     CPG_ENSURE_OK(cpg_lwr_init_shared(&shared, &d, st, 5 * NB, &own));
     CPG_ENSURE(shared.cos_c == own.cos_c && shared.P != NULL);
     cpg_scalar w[2 * NB];

@@ -85,6 +85,11 @@ static int test_scalar_sqrt_log_acos(void)
         const cpg_scalar c = S(i / 1000.0);
         CPG_ENSURE(near(D(cpg_acos(c)), acos(D(c)), TOL_ACOS));
     }
+#if defined(CPG_FIXED_POINT)
+    /* scalar.h: sqrt 0 and log CPG_SCALAR_MIN for x <= 0 */
+    CPG_ENSURE(cpg_sqrt(0) == 0 && cpg_sqrt(S(-4.0)) == 0 && cpg_sqrt(CPG_SCALAR_MIN) == 0);
+    CPG_ENSURE(cpg_log(0) == CPG_SCALAR_MIN && cpg_log(S(-1.0)) == CPG_SCALAR_MIN);
+#endif
     return 0;
 }
 
