@@ -423,6 +423,7 @@ static int test_lwr_update_run(void)
     CPG_ENSURE_PROGRAMMER_ERROR(&b, sizeof b, cpg_lwr_update_run(&b, NULL, rr, tt, N), CPG_ERR_ARG);
     CPG_ENSURE_PROGRAMMER_ERROR(&b, sizeof b, cpg_lwr_update_run(&b, ph, NULL, tt, N), CPG_ERR_ARG);
     CPG_ENSURE_PROGRAMMER_ERROR(&b, sizeof b, cpg_lwr_update_run(&b, ph, rr, NULL, N), CPG_ERR_ARG);
+    CPG_ENSURE_PROGRAMMER_ERROR(&b, sizeof b, cpg_lwr_update_run(NULL, ph, rr, tt, N), CPG_ERR_ARG);
     CPG_ENSURE(b.n_updates == a.n_updates && memcmp(a.w, b.w, sizeof(cpg_scalar) * 2 * NB) == 0);
     d.learn = false;
     CPG_ENSURE_OK(cpg_lwr_init(&b, &d, storage2, CPG_LWR_STORAGE_LEN(NB, 0)));
