@@ -99,6 +99,8 @@ for h in "${harnesses[@]}"; do
     mode=timed; [ "$long" != 0 ] && { mode=long; exe=$B/fuzz_${h}_${v}_long; }
     build "$h" "$v" $mode "$exe"
     work=$B/corpus-$h-$v
+    # --ci: from the committed corpus alone, whatever earlier runs left
+    [ $ci = 1 ] && { work=$B/ci-corpus-$h-$v; rm -rf "$work"; }
     mkdir -p "$work"
     log=$exe.log
     limit=(-max_total_time="$secs")
@@ -113,7 +115,7 @@ for h in "${harnesses[@]}"; do
       echo "fuzz: $h ($v) for $secs s"
     fi
     if ! (cd $B && "./$(basename "$exe")" "${limit[@]}" -print_final_stats=1 \
-        -timeout=10 -rss_limit_mb=2048 "corpus-$h-$v" "../../tests/fuzz/corpus/$h") >"$log" 2>&1; then
+        -timeout=10 -rss_limit_mb=2048 "$(basename "$work")" "../../tests/fuzz/corpus/$h") >"$log" 2>&1; then
       tail -40 "$log"
       echo "fuzz: FINDING in $h ($v), see $log and $B/crash-*" >&2
       exit 1
