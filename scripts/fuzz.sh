@@ -7,8 +7,9 @@
 # go to build/fuzz/corpus-<harness>-<build>) and prints its executions.
 #   bash scripts/fuzz.sh                  600 s per harness and build
 #   bash scripts/fuzz.sh --ci             CI (scripts/test_all.sh): a fixed seed and a fixed
-#                                         number of runs per harness and build, so the same
-#                                         tree gives the same result on any machine
+#                                         number of runs per harness and build from the
+#                                         committed corpus, so the same tree gives the same
+#                                         run (below) on the same compiler
 #   bash scripts/fuzz.sh SECONDS [HARNESS...] [--build float|q16]
 #   bash scripts/fuzz.sh --long RUNS [SECONDS] [HARNESS...] [--build float|q16]
 #                                         until RUNS executions (or SECONDS, if given)
@@ -104,9 +105,19 @@ for h in "${harnesses[@]}"; do
     mkdir -p "$work"
     log=$exe.log
     limit=(-max_total_time="$secs")
+    run=()
     if [ $ci = 1 ]; then
       echo "fuzz: $h ($v), $CI_RUNS runs from seed 1"
-      limit=(-seed=1 -runs=$CI_RUNS)
+      # Reproducible: a fixed seed and run count, no timed re-read of the work
+      # corpus (-reload), and no address randomisation: compares of pointers
+      # (NULL checks) feed the mutator's table of compared values, so under
+      # ASLR two runs of the same tree part after some thousand inputs.
+      limit=(-seed=1 -runs=$CI_RUNS -reload=0)
+      if setarch "$(uname -m)" -R true 2>/dev/null; then
+        run=(setarch "$(uname -m)" -R)
+      else
+        echo "fuzz: setarch -R unavailable: this run is not reproducible" >&2
+      fi
     elif [ "$long" != 0 ]; then
       echo "fuzz: $h ($v), long build, up to $long runs${secs_set:+ or $secs s}"
       limit=(-runs="$long")
@@ -114,7 +125,7 @@ for h in "${harnesses[@]}"; do
     else
       echo "fuzz: $h ($v) for $secs s"
     fi
-    if ! (cd $B && "./$(basename "$exe")" "${limit[@]}" -print_final_stats=1 \
+    if ! (cd $B && "${run[@]}" "./$(basename "$exe")" "${limit[@]}" -print_final_stats=1 \
         -timeout=10 -rss_limit_mb=2048 "$(basename "$work")" "../../tests/fuzz/corpus/$h") >"$log" 2>&1; then
       tail -40 "$log"
       echo "fuzz: FINDING in $h ($v), see $log and $B/crash-*" >&2
