@@ -648,11 +648,11 @@ static int test_lwr_init_shared(void)
     /* centres with their tables missing (not an initialised regressor) */
     cpg_lwr bare = own;
     bare.sin_c = NULL;
-    CPG_ENSURE_UNCHANGED(&shared, sizeof shared, cpg_lwr_init_shared(&shared, &d, st, 5 * NB, &bare),
-                         CPG_ERR_ARG);
+    CPG_ENSURE_UNCHANGED(&shared, sizeof shared,
+                         cpg_lwr_init_shared(&shared, &d, st, 5 * NB, &bare), CPG_ERR_ARG);
     bare.cos_c = NULL;
-    CPG_ENSURE_UNCHANGED(&shared, sizeof shared, cpg_lwr_init_shared(&shared, &d, st, 5 * NB, &bare),
-                         CPG_ERR_ARG);
+    CPG_ENSURE_UNCHANGED(&shared, sizeof shared,
+                         cpg_lwr_init_shared(&shared, &d, st, 5 * NB, &bare), CPG_ERR_ARG);
     CPG_ENSURE_OK(cpg_lwr_init_shared(&shared, &d, st, 5 * NB, &own));
     CPG_ENSURE(shared.cos_c == own.cos_c && shared.P != NULL);
     cpg_scalar w[2 * NB];

@@ -189,10 +189,10 @@ static int test_scalar_fixed_full_range(void)
         N_EDGE = 20,
         N = 120
     };
-    static const int32_t edge[N_EDGE] = {
-        0,          1,          2,          0x7FFF,     0x8000,      0xFFFF,      0x10000,
-        0x10001,    0x1FFFF,    0xB504F,    0x7FFF8000, 0x3FFFFFFF,  0x40000000,  0x7FFFFFFE,
-        INT32_MAX,  -1,         -0x8000,    -0x10000,   -INT32_MAX,  INT32_MIN};
+    static const int32_t edge[N_EDGE] = {0,          1,          2,          0x7FFF,     0x8000,
+                                         0xFFFF,     0x10000,    0x10001,    0x1FFFF,    0xB504F,
+                                         0x7FFF8000, 0x3FFFFFFF, 0x40000000, 0x7FFFFFFE, INT32_MAX,
+                                         -1,         -0x8000,    -0x10000,   -INT32_MAX, INT32_MIN};
     int32_t v[N];
     uint32_t r = 987654321u;
     for (int i = 0; i < N; ++i)

@@ -141,8 +141,8 @@ static inline cpg_scalar cpg_mul_shift(cpg_scalar a, cpg_scalar b, int shift)
         {
             /* u = floor((|a b| + h) / 2^16) < 2^32: the sum cannot wrap (see cpg_mul) */
             const uint32_t h = neg ? (1u << (shift - 1)) - 1u : 1u << (shift - 1);
-            const uint32_t u = (hh << 16) + ((al * bl + (h & 0xFFFFu)) >> 16) + (h >> 16) +
-                               ah * bl + al * bh;
+            const uint32_t u =
+                (hh << 16) + ((al * bl + (h & 0xFFFFu)) >> 16) + (h >> 16) + ah * bl + al * bh;
             const uint32_t r = u >> (shift - 16);
             if (r > 0x7FFFFFFFu)
                 return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
@@ -171,8 +171,8 @@ static inline cpg_scalar cpg_mul(cpg_scalar a, cpg_scalar b)
      * bits: with ah, bh >= 1, ah + bh <= hh + 1 <= 2^15, so |a b| <= hh 2^32 +
      * (ah + bh)(2^16 - 1) 2^16 + (2^16 - 1)^2 <= 2^48 - 2^31 (with ah or bh = 0,
      * |a b| < 2^31 2^16); each partial product is below 2^31. */
-    const uint32_t r = (hh << 16) + ((al * bl + (neg ? 0x7FFFu : 0x8000u)) >> 16) + ah * bl +
-                       al * bh;
+    const uint32_t r =
+        (hh << 16) + ((al * bl + (neg ? 0x7FFFu : 0x8000u)) >> 16) + ah * bl + al * bh;
     if (r > 0x7FFFFFFFu)
         return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
     return neg ? -(cpg_scalar)r : (cpg_scalar)r;
