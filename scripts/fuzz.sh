@@ -20,6 +20,8 @@
 #   bash scripts/fuzz.sh --bench          CPU time of a fixed input set (100 seeded
 #                                         inputs of 4096 bytes, 10 runs each) under
 #                                         the timed and the --long build, exec/s
+#                                         (FUZZ_SRC=DIR: the harnesses of DIR, e.g.
+#                                         an older version, for a comparison)
 # Comparison tracing (-fsanitize-coverage=trace-cmp, part of -fsanitize=fuzzer)
 # instruments every integer compare, loop counters included: in libcpg's kernel
 # loops it took three quarters of the time (perf). --long keeps it in the
@@ -66,7 +68,8 @@ build() {
     $CC "${flags[@]}" "${lib[@]}" -c "$s" -o "$o"
     objs+=("$o")
   done
-  $CC "${flags[@]}" -fsanitize=fuzzer,address,undefined "tests/fuzz/fuzz_$1.c" "${objs[@]}" -lm -o "$4"
+  $CC "${flags[@]}" -fsanitize=fuzzer,address,undefined "${FUZZ_SRC:-tests/fuzz}/fuzz_$1.c" \
+    "${objs[@]}" -lm -o "$4"
 }
 if [ $bench = 1 ]; then
   # seeded inputs, mostly zero bytes (the nominal value: deep, valid runs) with
