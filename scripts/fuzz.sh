@@ -128,6 +128,7 @@ for h in "${harnesses[@]}"; do
     else
       echo "fuzz: $h ($v) for $secs s"
     fi
+    cpu0=$(awk '{print $16 + $17}' /proc/$$/stat) # CPU of reaped children [ticks]
     if ! (cd $B && "${run[@]}" "./$(basename "$exe")" "${limit[@]}" -print_final_stats=1 \
         -timeout=10 -rss_limit_mb=2048 "$(basename "$work")" "../../tests/fuzz/corpus/$h") >"$log" 2>&1; then
       tail -40 "$log"
@@ -137,7 +138,8 @@ for h in "${harnesses[@]}"; do
     runs=$(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}')
     cov=$(grep -Eo 'cov: [0-9]+' "$log" | tail -1 | awk '{print $2}')
     rate=$(grep -E '^stat::average_exec_per_sec' "$log" | awk '{print $2}')
-    echo "fuzz: $h ($v): $runs executions ($rate exec/s), $cov coverage points, no finding"
+    cpu=$(awk -v c0="$cpu0" -v hz="$(getconf CLK_TCK)" '{printf "%.0f", ($16 + $17 - c0) / hz}' /proc/$$/stat)
+    echo "fuzz: $h ($v): $runs executions ($rate exec/s; $cpu s CPU), $cov coverage points, no finding"
     total=$((total + runs))
   done
 done
