@@ -26,6 +26,12 @@ static int leg_of(int joint)
     return joint < CPG_JOINT_R_HIP ? CPG_LEG_LEFT : CPG_LEG_RIGHT;
 }
 
+/* sign v for a robot sign of +1 or -1: the product, exactly, without a multiply */
+static cpg_scalar signed_by(cpg_scalar sign, cpg_scalar v)
+{
+    return sign < CPG_S(0.0) ? cpg_neg(v) : v;
+}
+
 size_t cpg_controller_storage_len(int n_basis, bool learn)
 {
     size_t n = cpg_lwr_storage_len(n_basis, learn);
@@ -59,6 +65,7 @@ cpg_controller_def cpg_controller_default_def(void)
     d.phase_error_max = CPG_S(0.5);
     d.q_limit = CPG_S(6.28318530717959);
     d.dt_max = CPG_S(0.02);
+    d.learn_every = 4; /* one joint's RLS update per tick (controller.h) */
     d.internal_cookie = CPG_COOKIE;
     return d;
 }
@@ -100,27 +107,30 @@ static cpg_status controller_dmp_step(cpg_dmp *dmp, const cpg_lwr *lwr, const cp
                                       cpg_scalar dt)
 {
     cpg_lwr_basis basis;
-    cpg_scalar f = CPG_S(0.0);
-    (void)cpg_lwr_basis_eval(lwr, osc->phi, &basis);
-    (void)cpg_lwr_predict_basis(lwr, &basis, osc->r, &f);
+    cpg_scalar f = CPG_S(0.0); /* also the forcing term of zero weights (a view without w) */
+    if (lwr->w != NULL)
+    {
+        (void)cpg_lwr_basis_eval(lwr, osc->phi, &basis);
+        (void)cpg_lwr_predict_basis(lwr, &basis, osc->r, &f);
+    }
     return cpg_dmp_step_f(dmp, osc, f, dt);
 }
 
 /* Run the DMP of one joint type over whole periods on a fixed phase grid and
  * record (y, z) at phase 0 and pi. The limit cycle does not depend on omega.
  * Results go to cy/cz only on success. */
-static cpg_status controller_find_cycle(const cpg_controller *ctl, int type, const cpg_lwr *lwr,
-                                        cpg_scalar cy[2], cpg_scalar cz[2])
+static cpg_status controller_find_cycle(cpg_scalar r0, const cpg_dmp_def *dmp_def,
+                                        const cpg_lwr *lwr, cpg_scalar cy[2], cpg_scalar cz[2])
 {
     cpg_dmp dmp;
     cpg_osc osc;
     cpg_osc_def od = cpg_osc_default_def();
     od.omega = CPG_S(1.0);
-    od.r0 = ctl->gait.def.r0;
-    od.r_init = ctl->gait.def.r0;
+    od.r0 = r0;
+    od.r_init = r0;
     /* both defs were validated by the gait and DMP inits */
     (void)cpg_osc_init(&osc, &od);
-    cpg_dmp_def dd = ctl->def.dmp[type];
+    cpg_dmp_def dd = *dmp_def;
     dd.y0 = dd.y_m;
     (void)cpg_dmp_init(&dmp, &dd, lwr);
     cpg_status s = CPG_OK;
@@ -188,31 +198,52 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
         return CPG_ERR_ARG;
     if (d->lwr.learn && !CPG_ONLINE_LEARNING)
         return CPG_ERR_ARG;
+    if (d->learn_every != 1 && d->learn_every != 2 && d->learn_every != 4)
+        return CPG_ERR_ARG;
     return CPG_OK;
 }
 
-/* The regressor pre-run of init: kernels of def->lwr in caller scratch (so
- * the caller's storage is not touched before everything is validated), the
- * weights of each type, the window check and the limit cycle of each type. */
-static cpg_status controller_probe(cpg_controller *c, const cpg_controller_def *def)
+/* The regressor pre-run of init, on views without storage (kernels computed
+ * on the fly, the def's weights read in place once validated), so that
+ * nothing is written before everything is validated and no scratch is needed:
+ * the window check and the limit cycle of each type. */
+static cpg_status controller_probe(const cpg_controller_def *def, cpg_scalar cy[2][2],
+                                   cpg_scalar cz[2][2])
 {
-    cpg_scalar scratch[CPG_LWR_STORAGE_LEN(CPG_LWR_MAX_BASIS, false)];
-    cpg_lwr probe;
-    cpg_lwr_def ld = def->lwr;
-    ld.learn = false;
-    cpg_status s = cpg_lwr_init(&probe, &ld, scratch, sizeof scratch / sizeof scratch[0]);
+    cpg_lwr view;
+    cpg_status s = cpg_lwr_init_view(&view, &def->lwr, NULL);
     /* the tick evaluates kernels through cpg_lwr_basis only */
-    if (s == CPG_OK && 2 * probe.n_half + 1 > CPG_LWR_MAX_WINDOW)
+    if (s == CPG_OK && 2 * view.n_half + 1 > CPG_LWR_MAX_WINDOW)
         s = CPG_ERR_ARG;
-    const size_t n_w = 2u * (size_t)def->lwr.n_basis;
     for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
     {
         if (def->weights[t] != NULL)
-            s = cpg_lwr_set_weights(&probe, def->weights[t], n_w);
-        else
-            cpg_lwr_reset(&probe);
+            s = cpg_check_values(def->weights[t], 2 * def->lwr.n_basis);
         if (s == CPG_OK)
-            s = controller_find_cycle(c, t, &probe, c->cycle_y[t], c->cycle_z[t]);
+            s = cpg_lwr_init_view(&view, &def->lwr, def->weights[t]);
+        if (s == CPG_OK)
+            s = controller_find_cycle(def->gait.r0, &def->dmp[t], &view, cy[t], cz[t]);
+    }
+    return s;
+}
+
+/* The module defs, through their inits on locals (which are then dropped). */
+static cpg_status controller_check_modules(const cpg_controller_def *def, const cpg_lwr *any)
+{
+    cpg_status s;
+    {
+        cpg_gait g;
+        s = cpg_gait_init(&g, &def->gait);
+    }
+    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
+    {
+        cpg_pd pd;
+        s = cpg_pd_init(&pd, &def->pd[t]);
+    }
+    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
+    {
+        cpg_dmp probe;
+        s = cpg_dmp_init(&probe, &def->dmp[t], any);
     }
     return s;
 }
@@ -232,47 +263,48 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     if (storage_len < per + per_shared)
         return CPG_ERR_STORAGE;
 
-    /* Validate everything into a local copy first (the regressors on scratch
-     * kernels): a failing init leaves *ctl and the storage byte for byte as
-     * they were. Only then carve the storage, which cannot fail any more. */
-    cpg_controller c;
-    memset(&c, 0, sizeof c);
-    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
-    {
-        c.def.dmp[t] = def->dmp[t];
-        c.def.sign[t] = def->sign[t];
-    }
-    c.def.startup_duration = def->startup_duration;
-    c.def.startup_knee_lift = def->startup_knee_lift;
-    c.def.startup_timeout = def->startup_timeout;
-    c.def.startup_leg = def->startup_leg;
-    c.def.phase_coupling = def->phase_coupling;
-    c.def.phase_error_max = def->phase_error_max;
-    c.def.q_limit = def->q_limit;
-    c.def.dt_max = def->dt_max;
-    c.def.learn = def->lwr.learn;
-    s = cpg_gait_init(&c.gait, &def->gait);
-    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
-        s = cpg_pd_init(&c.pd[t], &def->pd[t]);
-    for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
-    {
-        cpg_dmp probe; /* validates the DMP def */
-        s = cpg_dmp_init(&probe, &def->dmp[t], &c.lwr[t]);
-    }
+    /* Validate everything first, into locals (the regressors as views of the
+     * def's weights): a failing init leaves *ctl and the storage byte for
+     * byte as they were. Only then write both, which cannot fail any more. */
+    cpg_scalar cy[CPG_TYPE_COUNT][2], cz[CPG_TYPE_COUNT][2];
+    s = controller_check_modules(def, &ctl->lwr[0]);
     if (s == CPG_OK)
-        s = controller_probe(&c, def);
+        s = controller_probe(def, cy, cz);
     if (s != CPG_OK)
         return s;
-    /* the knee regressor reuses the hip's centre tables (same kernels); the
-     * probe ran the same def, weights and lengths, so these cannot fail */
+    memset(ctl, 0, sizeof *ctl);
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        ctl->def.dmp[t] = def->dmp[t];
+        ctl->def.sign[t] = def->sign[t];
+        for (int i = 0; i < 2; ++i)
+        {
+            ctl->cycle_y[t][i] = cy[t][i];
+            ctl->cycle_z[t][i] = cz[t][i];
+        }
+    }
+    ctl->def.startup_duration = def->startup_duration;
+    ctl->def.startup_knee_lift = def->startup_knee_lift;
+    ctl->def.startup_timeout = def->startup_timeout;
+    ctl->def.startup_leg = def->startup_leg;
+    ctl->def.phase_coupling = def->phase_coupling;
+    ctl->def.phase_error_max = def->phase_error_max;
+    ctl->def.q_limit = def->q_limit;
+    ctl->def.dt_max = def->dt_max;
+    ctl->def.learn = def->lwr.learn;
+    ctl->def.learn_every = (uint8_t)def->learn_every;
+    /* validated above: these cannot fail */
+    (void)cpg_gait_init(&ctl->gait, &def->gait);
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+        (void)cpg_pd_init(&ctl->pd[t], &def->pd[t]);
+    /* the knee regressor reuses the hip's centre tables (same kernels) */
     const size_t n_w = 2u * (size_t)def->lwr.n_basis;
-    (void)cpg_lwr_init(&c.lwr[CPG_TYPE_HIP], &def->lwr, storage, per);
-    (void)cpg_lwr_init_shared(&c.lwr[CPG_TYPE_KNEE], &def->lwr, storage + per, per_shared,
-                              &c.lwr[CPG_TYPE_HIP]);
+    (void)cpg_lwr_init(&ctl->lwr[CPG_TYPE_HIP], &def->lwr, storage, per);
+    (void)cpg_lwr_init_shared(&ctl->lwr[CPG_TYPE_KNEE], &def->lwr, storage + per, per_shared,
+                              &ctl->lwr[CPG_TYPE_HIP]);
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
         if (def->weights[t] != NULL)
-            (void)cpg_lwr_set_weights(&c.lwr[t], def->weights[t], n_w);
-    *ctl = c;
+            (void)cpg_lwr_set_weights(&ctl->lwr[t], def->weights[t], n_w);
     cpg_controller_reset(ctl);
     return CPG_OK;
 }
@@ -302,6 +334,7 @@ void cpg_controller_reset(cpg_controller *ctl)
 #endif
     ctl->started = false;
     ctl->lead_lifted = false;
+    ctl->learn_slot = 0;
     ctl->mode = ctl->def.startup_duration > CPG_S(0.0) ? CPG_MODE_STARTUP : CPG_MODE_WALK;
 }
 
@@ -352,10 +385,10 @@ static cpg_status controller_phase_couple(cpg_controller *ctl, const cpg_sensors
         return CPG_OK;
     const int j = leg == CPG_LEG_LEFT ? CPG_JOINT_L_HIP : CPG_JOINT_R_HIP;
     const cpg_scalar sign = d->sign[CPG_TYPE_HIP];
-    const cpg_scalar slope_w = cpg_mul(sign, ctl->dmp[j].ydot); /* dq_des/dphi * omega_hat */
+    const cpg_scalar slope_w = signed_by(sign, ctl->dmp[j].ydot); /* dq_des/dphi * omega_hat */
     if (cpg_abs(slope_w) < cpg_mul(CPG_S(0.05), ctl->gait.omega_hat))
         return CPG_OK; /* near a turning point the estimate is ill-conditioned */
-    const cpg_scalar err = cpg_sub(in->q[j], cpg_mul(sign, ctl->dmp[j].y));
+    const cpg_scalar err = cpg_sub(in->q[j], signed_by(sign, ctl->dmp[j].y));
     const cpg_scalar dphi_r = cpg_clamp(cpg_div(cpg_mul(err, ctl->gait.omega_hat), slope_w),
                                         cpg_neg(d->phase_error_max), d->phase_error_max);
     return cpg_gait_shift_phase(&ctl->gait, cpg_tstep_mul(cpg_mul(d->phase_coupling, dphi_r), ts));
@@ -400,7 +433,7 @@ static void controller_startup(const cpg_controller *ctl, cpg_output *out)
     {
         const int t = type_of(j);
         const int ph = leg_of(j) == lead ? 0 : 1;
-        const cpg_scalar target = cpg_mul(d->sign[t], ctl->cycle_y[t][ph]);
+        const cpg_scalar target = signed_by(d->sign[t], ctl->cycle_y[t][ph]);
         const cpg_scalar span = cpg_sub(target, ctl->q_start[j]);
         cpg_scalar qd = cpg_add(ctl->q_start[j], cpg_mul(b, span));
         cpg_scalar qdd = cpg_mul(bd, span);
@@ -425,10 +458,11 @@ static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors
     cpg_scalar f_target;
     cpg_dmp teacher = ctl->dmp[j];
     teacher.z = ctl->teach_z[j];
-    cpg_status s = cpg_dmp_teach(&teacher, cpg_mul(sign, in->q[j]), cpg_mul(sign, in->qd[j]),
+    cpg_status s = cpg_dmp_teach(&teacher, signed_by(sign, in->q[j]), signed_by(sign, in->qd[j]),
                                  ctl->gait.omega_hat, ts.dt, &f_target);
     ctl->teach_z[j] = teacher.z;
-    if (s == CPG_OK)
+    /* round-robin (controller.h): this joint's slot of the learn_every ticks */
+    if (s == CPG_OK && j % ctl->def.learn_every == ctl->learn_slot)
         s = cpg_lwr_update_basis(&ctl->lwr[t], basis, ctl->gait.osc[j].r, f_target);
     return s;
 }
@@ -471,8 +505,8 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
             s = cpg_lwr_predict_basis(&ctl->lwr[t], &basis, osc->r, &f);
         if (s == CPG_OK)
             s = cpg_dmp_step_f_ts(&ctl->dmp[j], osc, f, ts);
-        out->q_des[j] = cpg_mul(ctl->def.sign[t], ctl->dmp[j].y);
-        out->qd_des[j] = cpg_mul(ctl->def.sign[t], ctl->dmp[j].ydot);
+        out->q_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].y);
+        out->qd_des[j] = signed_by(ctl->def.sign[t], ctl->dmp[j].ydot);
         if (CPG_ONLINE_LEARNING && s == CPG_OK && ctl->def.learn)
             s = controller_teach(ctl, j, in, ts, &basis);
     }
@@ -545,6 +579,8 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *in, cp
 #else
     ctl->time = cpg_add(ctl->time, ts.dt);
 #endif
+    ctl->learn_slot =
+        (uint8_t)(ctl->learn_slot + 1u == ctl->def.learn_every ? 0u : ctl->learn_slot + 1u);
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
         out->phi[j] = ctl->gait.osc[j].phi;
     out->omega_hat = ctl->gait.omega_hat;
@@ -581,7 +617,7 @@ cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_s
     cpg_lwr view = ctl->lwr[type];
     view.w = (cpg_scalar *)(uintptr_t)w;
     cpg_scalar cy[2], cz[2];
-    cpg_status s = controller_find_cycle(ctl, type, &view, cy, cz);
+    cpg_status s = controller_find_cycle(ctl->gait.def.r0, &ctl->def.dmp[type], &view, cy, cz);
     if (s == CPG_OK)
         s = cpg_lwr_set_weights(&ctl->lwr[type], w, n);
     if (s == CPG_OK)

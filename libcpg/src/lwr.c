@@ -134,15 +134,14 @@ static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scal
     if (storage_len < need)
         return CPG_ERR_STORAGE;
 
-    lwr->def = *def;
-    lwr->n_basis = n;
-    lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(n));
-    lwr->n_half = lwr_window_half(def, lwr->dc);
-    lwr->w = storage;
+    cpg_scalar *const cos_c = centres != NULL ? centres->cos_c : NULL;
+    cpg_scalar *const sin_c = centres != NULL ? centres->sin_c : NULL;
+    (void)cpg_lwr_init_view(lwr, def, storage); /* the fields of every regressor (one copy) */
+    lwr->def.learn = def->learn;
     if (centres != NULL)
     {
-        lwr->cos_c = centres->cos_c; /* c_k = 2 pi k / N depends on N only */
-        lwr->sin_c = centres->sin_c;
+        lwr->cos_c = cos_c; /* c_k = 2 pi k / N depends on N only */
+        lwr->sin_c = sin_c;
         lwr->P = def->learn ? storage + 2 * n : NULL;
     }
     else
@@ -153,11 +152,27 @@ static cpg_status lwr_init_common(cpg_lwr *lwr, const cpg_lwr_def *def, cpg_scal
         for (int k = 0; k < n; ++k)
         {
             cpg_scalar c = cpg_mul(cpg_from_int(k), lwr->dc);
-            lwr->cos_c[k] = cpg_cos(c);
-            lwr->sin_c[k] = cpg_sin(c);
+            cpg_sincos(c, &lwr->sin_c[k], &lwr->cos_c[k]);
         }
     }
     cpg_lwr_reset(lwr);
+    return CPG_OK;
+}
+
+cpg_status cpg_lwr_init_view(cpg_lwr *lwr, const cpg_lwr_def *def, const cpg_scalar *w)
+{
+    CPG_CHECK(lwr != NULL && def != NULL, CPG_ERR_ARG);
+    CPG_CHECK(def->internal_cookie == CPG_COOKIE, CPG_ERR_ARG);
+    const cpg_status st = lwr_check_def(def);
+    if (st != CPG_OK)
+        return st;
+    memset(lwr, 0, sizeof *lwr);
+    lwr->def = *def;
+    lwr->def.learn = false;
+    lwr->n_basis = def->n_basis;
+    lwr->dc = cpg_div(CPG_TWO_PI, cpg_from_int(def->n_basis));
+    lwr->n_half = lwr_window_half(def, lwr->dc);
+    lwr->w = (cpg_scalar *)(uintptr_t)w; /* read only: the view is used through const */
     return CPG_OK;
 }
 
@@ -200,8 +215,20 @@ static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scala
 {
     if (lwr->def.kernel == CPG_KERNEL_VON_MISES)
     {
-        /* cos(phi - c) = cos phi cos c + sin phi sin c: no trig per kernel */
-        cpg_scalar cd = cpg_add(cpg_mul(cphi, lwr->cos_c[k]), cpg_mul(sphi, lwr->sin_c[k]));
+        /* cos(phi - c) = cos phi cos c + sin phi sin c: no trig per kernel (a
+         * view without tables, cpg_lwr_init_view, computes cos c, sin c as
+         * the tables hold them) */
+        cpg_scalar cc, sc;
+        if (lwr->cos_c != NULL)
+        {
+            cc = lwr->cos_c[k];
+            sc = lwr->sin_c[k];
+        }
+        else
+        {
+            cpg_sincos(cpg_mul(cpg_from_int(k), lwr->dc), &sc, &cc);
+        }
+        const cpg_scalar cd = cpg_add(cpg_mul_unit(cc, cphi), cpg_mul_unit(sc, sphi));
         return cpg_exp(cpg_mul(lwr->def.h, cpg_sub(cd, CPG_S(1.0))));
     }
     cpg_scalar d = cpg_sub(phi_w, cpg_mul(cpg_from_int(k), lwr->dc));
@@ -237,10 +264,27 @@ cpg_status cpg_lwr_activations(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar *p
     if (s != CPG_OK)
         return s;
     cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
     for (int k = 0; k < lwr->n_basis; ++k)
         psi[k] = lwr_psi(lwr, k, phi_w, cphi, sphi);
     return CPG_OK;
+}
+
+/* Eq (6) from the window's sums: f = r (cos phi sum psi w0 + sin phi sum psi
+ * w1) / sum psi, the division as one reciprocal (shared by the regressors
+ * of one phase: cpg_lwr_basis keeps it). The nearest kernel is always in the
+ * window, so den >= psi(dc/2) > 0 for any usable width; guarded anyway. */
+static cpg_scalar lwr_f(cpg_scalar a0, cpg_scalar a1, cpg_scalar inv_den, cpg_scalar cphi,
+                        cpg_scalar sphi, cpg_scalar r)
+{
+    const cpg_scalar num = cpg_add(cpg_mul_unit(a0, cphi), cpg_mul_unit(a1, sphi));
+    return cpg_mul(r, cpg_mul(num, inv_den));
+}
+
+static cpg_scalar lwr_inv_den(cpg_scalar den)
+{
+    return den > CPG_S(1e-4) ? cpg_recip(den) : CPG_S(0.0);
 }
 
 cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f)
@@ -250,22 +294,22 @@ cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg
     if (s != CPG_OK)
         return s;
     const cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
     const int n_win = 2 * lwr->n_half + 1;
     int k = lwr_window_start(lwr, phi_w);
-    cpg_scalar num = CPG_S(0.0), den = CPG_S(0.0);
+    cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0);
+    cpg_scalar den = CPG_S(0.0);
     for (int i = 0; i < n_win; ++i)
     {
-        cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
-        cpg_scalar local = cpg_add(cpg_mul(lwr->w[2 * k], cphi), cpg_mul(lwr->w[2 * k + 1], sphi));
-        num = cpg_mac(psi, local, num);
+        const cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
+        a0 = cpg_add(a0, cpg_mul_unit(lwr->w[2 * k], psi));
+        a1 = cpg_add(a1, cpg_mul_unit(lwr->w[2 * k + 1], psi));
         den = cpg_add(den, psi);
         if (++k == lwr->n_basis)
             k = 0;
     }
-    /* the nearest kernel is always in the window, so den >= psi(dc/2) > 0 for
-     * any usable width; guard anyway */
-    *f = (den > CPG_S(1e-4)) ? cpg_mul(r, cpg_div(num, den)) : CPG_S(0.0);
+    *f = lwr_f(a0, a1, lwr_inv_den(den), cphi, sphi, r);
     return CPG_OK;
 }
 
@@ -294,7 +338,10 @@ static void lwr_bound_p(cpg_scalar *p, cpg_scalar p0)
     /* compared on exact squares (0.998 ~ 0.999^2) so the two square roots run
      * only when the clamp is active; sqrt(p00) sqrt(p11) stays in P format */
     const int64_t pp = cpg_mul_wide(p[0], p[2]);
-    if (cpg_mul_wide(p[1], p[1]) > pp - pp / 500)
+    const int64_t d = pp - cpg_mul_wide(p[1], p[1]); /* det in P format squared */
+    /* d < pp / 500 without a 64-bit division (a library call on Cortex-M0):
+     * d <= pp / 256 < 2^54 keeps 500 d in range */
+    if (d < 0 || (d <= (pp >> 8) && d * 500 < pp))
     {
         cpg_scalar lim = cpg_mul(CPG_S(0.999), cpg_mul(cpg_sqrt(p[0]), cpg_sqrt(p[2])));
         p[1] = cpg_clamp(p[1], cpg_neg(lim), lim);
@@ -320,7 +367,7 @@ static void lwr_rls_kernel(cpg_lwr *lwr, int k, cpg_scalar psi, cpg_scalar x0, c
     cpg_scalar px0 = cpg_add(cpg_mul(p[0], x0), cpg_mul(p[1], x1));
     cpg_scalar px1 = cpg_add(cpg_mul(p[1], x0), cpg_mul(p[2], x1));
     cpg_scalar xpx = cpg_add(lwr_mul_p(px0, x0), lwr_mul_p(px1, x1));
-    cpg_scalar den = cpg_add(lambda, cpg_mul(psi, xpx)); /* >= lambda > 0 */
+    cpg_scalar den = cpg_add(lambda, cpg_mul_unit(xpx, psi)); /* >= lambda > 0 */
     cpg_scalar e = cpg_sub(target, cpg_add(cpg_mul(w[0], x0), cpg_mul(w[1], x1)));
     cpg_scalar g = cpg_div(psi, den); /* gain: psi P_new x = g P x */
     const cpg_scalar gp0 = cpg_mul(g, px0), gp1 = cpg_mul(g, px1);
@@ -365,7 +412,8 @@ cpg_status cpg_lwr_update(cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar
     if (s != CPG_OK)
         return s;
     const cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
     const cpg_scalar x0 = cpg_mul(r, cphi), x1 = cpg_mul(r, sphi);
     const int n_win = 2 * lwr->n_half + 1;
     int k = lwr_window_start(lwr, phi_w);
@@ -384,7 +432,8 @@ cpg_status cpg_lwr_basis_eval(const cpg_lwr *lwr, cpg_scalar phi, cpg_lwr_basis 
     if (n_win > CPG_LWR_MAX_WINDOW)
         return CPG_ERR_STORAGE;
     const cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+    cpg_scalar cphi, sphi;
+    cpg_sincos(phi_w, &sphi, &cphi);
     int k = lwr_window_start(lwr, phi_w);
     basis->k0 = k;
     cpg_scalar den = CPG_S(0.0); /* summed in the order cpg_lwr_predict sums */
@@ -397,6 +446,7 @@ cpg_status cpg_lwr_basis_eval(const cpg_lwr *lwr, cpg_scalar phi, cpg_lwr_basis 
     basis->cphi = cphi;
     basis->sphi = sphi;
     basis->den = den;
+    basis->inv_den = lwr_inv_den(den);
     basis->n_win = n_win;
     basis->n_basis = lwr->n_basis;
     basis->h = lwr->def.h;
@@ -420,16 +470,14 @@ cpg_status cpg_lwr_predict_basis(const cpg_lwr *lwr, const cpg_lwr_basis *basis,
     const cpg_status s = cpg_check_abs(r, CPG_LWR_R_MAX);
     if (s != CPG_OK)
         return s;
-    const cpg_scalar cphi = basis->cphi, sphi = basis->sphi;
     int k = basis->k0;
-    cpg_scalar num = CPG_S(0.0);
+    cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0);
     for (int i = 0; i < basis->n_win; ++i, k = (k + 1 == lwr->n_basis) ? 0 : k + 1)
     {
-        cpg_scalar local = cpg_add(cpg_mul(lwr->w[2 * k], cphi), cpg_mul(lwr->w[2 * k + 1], sphi));
-        num = cpg_mac(basis->psi[i], local, num);
+        a0 = cpg_add(a0, cpg_mul_unit(lwr->w[2 * k], basis->psi[i]));
+        a1 = cpg_add(a1, cpg_mul_unit(lwr->w[2 * k + 1], basis->psi[i]));
     }
-    const cpg_scalar den = basis->den;
-    *f = (den > CPG_S(1e-4)) ? cpg_mul(r, cpg_div(num, den)) : CPG_S(0.0);
+    *f = lwr_f(a0, a1, basis->inv_den, basis->cphi, basis->sphi, r);
     return CPG_OK;
 }
 
@@ -503,7 +551,8 @@ cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scal
     for (size_t i = 0; i < n; ++i)
     {
         const cpg_scalar phi_w = cpg_wrap_2pi(phi[i]);
-        const cpg_scalar cphi = cpg_cos(phi_w), sphi = cpg_sin(phi_w);
+        cpg_scalar cphi, sphi;
+        cpg_sincos(phi_w, &sphi, &cphi);
         const cpg_scalar x0 = cpg_mul(r[i], cphi), x1 = cpg_mul(r[i], sphi);
         int k = lwr_window_start(lwr, phi_w);
         for (int j = 0; j < n_win; ++j, k = (k + 1 == nb) ? 0 : k + 1)

@@ -71,6 +71,41 @@ static int test_scalar_exp(void)
     return 0;
 }
 
+#if !defined(CPG_FIXED_POINT)
+/* The float build's own sin, cos, exp (scalar.h) over their documented
+ * ranges: sin/cos 2e-7 absolute for |x| <= 1024 rad, exp 2 ulp relative
+ * over its whole normal range; NaN and inf propagate. */
+static int test_scalar_float_polynomials(void)
+{
+    worst = 0.0;
+    for (int i = -200000; i <= 200000; ++i)
+    {
+        const float x = (float)(1024.0 * i / 200000.0);
+        CPG_ENSURE(near(D(cpg_sin(x)), sin(D(x)), 2e-7));
+        CPG_ENSURE(near(D(cpg_cos(x)), cos(D(x)), 2e-7));
+    }
+    printf("     sin/cos |x| <= 1024 max error %.3g\n", worst);
+    double worst_ulp = 0.0;
+    for (int i = -200000; i <= 200000; ++i)
+    {
+        const float x = (float)(87.0 * i / 200000.0);
+        const double want = exp(D(x));
+        const double ulp = ldexp(1.0, ilogb(want) - 23);
+        const double e = fabs(D(cpg_exp(x)) - want) / ulp;
+        worst_ulp = e > worst_ulp ? e : worst_ulp;
+        CPG_ENSURE(e <= 2.0);
+    }
+    printf("     exp |x| <= 87 max error %.3g ulp\n", worst_ulp);
+    CPG_ENSURE(cpg_exp(-200.0f) == 0.0f && isinf(cpg_exp(100.0f)) && isnan(cpg_exp(NAN)));
+    CPG_ENSURE(cpg_exp(0.0f) == 1.0f);
+    CPG_ENSURE(isnan(cpg_sin(NAN)) && isnan(cpg_cos(INFINITY)));
+    float s, c;
+    cpg_sincos(1e6f, &s, &c); /* beyond 1024 rad: 3e-8 |x| (the float 2 pi) */
+    CPG_ENSURE(fabs(D(s) - sin(1e6)) < 0.03 && fabs(D(c) - cos(1e6)) < 0.03);
+    return 0;
+}
+#endif
+
 static int test_scalar_sqrt_log_acos(void)
 {
     for (int i = 1; i <= 20000; ++i)
@@ -228,6 +263,36 @@ static int test_scalar_fixed_full_range(void)
         }
     return 0;
 }
+
+/* The fast paths are the general operations bit for bit: cpg_mul_unit is
+ * cpg_mul for |u| <= 1 (and any a, rails included), cpg_recip is
+ * cpg_div(1, d) for every d. */
+static int test_scalar_fixed_fast_paths(void)
+{
+    uint32_t r = 777u;
+    const cpg_scalar edges[] = {0,          1,          -1,          CPG_SCALAR_MAX, CPG_SCALAR_MIN,
+                                0x7FFEFFFF, 0x7FFF0000, -0x7FFF0000, -0x7FFF0001,    65535,
+                                -65535,     65536,      -65536};
+    for (int i = 0; i < 200000; ++i)
+    {
+        r = r * 1664525u + 1013904223u;
+        cpg_scalar a = (int32_t)r >> (int)(r & 15u);
+        r = r * 1664525u + 1013904223u;
+        cpg_scalar u = (int32_t)(r % 131073u) - 65536; /* [-1, 1] */
+        if (i < 169)
+        {
+            a = edges[i % 13];
+            u = edges[i / 13] % 65537;
+        }
+        CPG_ENSURE(cpg_mul_unit(a, u) == cpg_mul(a, u));
+        r = r * 1664525u + 1013904223u;
+        const cpg_scalar d = i < 13 ? edges[i] : (int32_t)r >> (int)(r & 31u);
+        CPG_ENSURE(cpg_recip(d) == cpg_div(S(1.0), d));
+    }
+    for (cpg_scalar d = -70000; d <= 70000; ++d)
+        CPG_ENSURE(cpg_recip(d) == cpg_div(S(1.0), d));
+    return 0;
+}
 #endif
 
 int main(int argc, char **argv)
@@ -236,11 +301,15 @@ int main(int argc, char **argv)
     int cpg_failures = 0;
     CPG_RUN(test_scalar_sin_cos);
     CPG_RUN(test_scalar_exp);
+#if !defined(CPG_FIXED_POINT)
+    CPG_RUN(test_scalar_float_polynomials);
+#endif
     CPG_RUN(test_scalar_sqrt_log_acos);
     CPG_RUN(test_scalar_nearest_index);
 #if defined(CPG_FIXED_POINT)
     CPG_RUN(test_scalar_fixed_arithmetic);
     CPG_RUN(test_scalar_fixed_full_range);
+    CPG_RUN(test_scalar_fixed_fast_paths);
 #endif
     return cpg_test_finish(cpg_failures);
 }
