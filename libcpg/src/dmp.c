@@ -115,9 +115,11 @@ cpg_status cpg_dmp_teach(cpg_dmp *dmp, cpg_scalar y_demo, cpg_scalar ydot_demo, 
         f = cpg_sub(tau_ydot, dmp->z);
     else
         f = cpg_sub(tau_ydot, cpg_mul(dmp->def.beta_z, cpg_sub(dmp->y_m, y_demo)));
-    const cpg_scalar z =
-        cpg_add(dmp->z, cpg_mul(cpg_mul(omega, dt), dmp_z_rate(dmp, y_demo, dmp->z)));
-    if (!cpg_bounded(f) || !cpg_bounded(z))
+    const cpg_scalar rate = dmp_z_rate(dmp, y_demo, dmp->z);
+    const cpg_scalar z = cpg_add(dmp->z, cpg_mul(cpg_mul(omega, dt), rate));
+    /* a rate beyond +-CPG_VALUE_MAX diverged (as in the step): in Q16.16 it
+     * saturated, and z would be bounded but wrong */
+    if (!cpg_bounded(f) || !cpg_bounded(z) || !cpg_bounded(rate))
         return CPG_ERR_NUMERIC;
     *f_target = f;
     dmp->z = z;

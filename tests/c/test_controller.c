@@ -391,11 +391,20 @@ static int test_controller_bad_defs(void)
     bad.internal_cookie = 7;
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_ARG);
     CPG_ENSURE(cpg_test_asserts == a0 + 4);
-    for (int k = 0; k < 18; ++k)
+    for (int k = 0; k < 21; ++k)
     {
         bad = d;
         switch (k)
         {
+        case 18:
+            bad.learn_every = 0; /* controller.h: 1, 2 or 4 */
+            break;
+        case 19:
+            bad.learn_every = 3;
+            break;
+        case 20:
+            bad.learn_every = 8;
+            break;
         case 14:
             bad.phase_coupling = S(-1.0);
             break;

@@ -468,6 +468,22 @@ static int test_dmp_bad_inputs(void)
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(-5), S(CPG_DEMO_DT), &f),
                          CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), S(0.0), &f), CPG_ERR_ARG);
+    /* beyond the ranges of dmp.h: omega, dt, |ydot| */
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(1001.0), S(CPG_DEMO_DT), &f),
+                         CPG_ERR_ARG);
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), S(7.6), &f), CPG_ERR_ARG);
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(32767.5), S(5), S(CPG_DEMO_DT), &f),
+                         CPG_ERR_ARG);
+    /* a z near the bound and a demo whose Euler step diverges (rate -6.6e5,
+     * z -3.3e6; f stays in range): CPG_ERR_NUMERIC in both builds, the state
+     * unchanged (Q16.16 returned CPG_OK with the saturated z = -8 before) */
+    {
+        cpg_dmp edge = dmp;
+        CPG_ENSURE_OK(cpg_dmp_set_state(&edge, S(0.0), S(32760.0)));
+        CPG_ENSURE_UNCHANGED(&edge, sizeof edge,
+                             cpg_dmp_teach(&edge, S(-1000.0), S(32000.0), S(10.0), S(0.5), &f),
+                             CPG_ERR_NUMERIC);
+    }
     CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_set_state(NULL, S(0), S(0)), CPG_ERR_ARG);
     CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_set_offset(NULL, S(0)), CPG_ERR_ARG);
     CPG_ENSURE_PROGRAMMER_ERROR(
