@@ -514,6 +514,8 @@ static int test_controller_bad_defs(void)
     /* at r0 = 1 the forcing term of 30000 cos + 30000 sin reaches 42426 */
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_big, 2 * NB),
                          CPG_ERR_NUMERIC);
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, w_big, 2 * NB),
+                         CPG_ERR_NUMERIC);
     /* and init with them (at r0 = 100 the forcing term leaves the range) fails
      * without touching the controller struct */
     bad = d;

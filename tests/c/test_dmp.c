@@ -474,6 +474,8 @@ static int test_dmp_bad_inputs(void)
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(0), S(5), S(7.6), &f), CPG_ERR_ARG);
     CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(0), S(32767.5), S(5), S(CPG_DEMO_DT), &f),
                          CPG_ERR_ARG);
+    CPG_ENSURE_UNCHANGED(&dmp, sz, cpg_dmp_teach(&dmp, S(-32767.5), S(0), S(5), S(CPG_DEMO_DT), &f),
+                         CPG_ERR_ARG);
     /* a z near the bound and a demo whose Euler step diverges (rate -6.6e5,
      * z -3.3e6; f stays in range): CPG_ERR_NUMERIC in both builds, the state
      * unchanged (Q16.16 returned CPG_OK with the saturated z = -8 before) */
@@ -482,6 +484,12 @@ static int test_dmp_bad_inputs(void)
         CPG_ENSURE_OK(cpg_dmp_set_state(&edge, S(0.0), S(32760.0)));
         CPG_ENSURE_UNCHANGED(&edge, sizeof edge,
                              cpg_dmp_teach(&edge, S(-1000.0), S(32000.0), S(10.0), S(0.5), &f),
+                             CPG_ERR_NUMERIC);
+        /* a rate in range (25 (6.25 5126.4 - 32000) = 1000) whose step of
+         * omega dt = 100 takes z from 32000 beyond the bound */
+        CPG_ENSURE_OK(cpg_dmp_set_state(&edge, S(0.0), S(32000.0)));
+        CPG_ENSURE_UNCHANGED(&edge, sizeof edge,
+                             cpg_dmp_teach(&edge, S(-5126.4), S(0.0), S(100.0), S(1.0), &f),
                              CPG_ERR_NUMERIC);
     }
     CPG_ENSURE_PROGRAMMER_ERROR(&dmp, sz, cpg_dmp_set_state(NULL, S(0), S(0)), CPG_ERR_ARG);
