@@ -18,7 +18,7 @@
 #                                         (see below); starts from the corpus the
 #                                         timed runs left in build/fuzz too
 #   bash scripts/fuzz.sh --bench          CPU time of a fixed input set (100 seeded
-#                                         inputs of 4096 bytes, 10 runs each) under
+#                                         inputs of 4096 bytes, 10 runs each; median of 5) under
 #                                         the timed and the --long build, exec/s
 #                                         (FUZZ_SRC=DIR: the harnesses of DIR, e.g.
 #                                         an older version, for a comparison)
@@ -88,9 +88,11 @@ PYEOF
       for m in timed long; do
         build "$h" "$v" $m $B/bench_${h}_${v}_$m
         TIMEFORMAT="%U %S"
-        t=$( { time $B/bench_${h}_${v}_$m -runs=10 $B/bench/in* >/dev/null 2>&1; } 2>&1 )
-        echo "$t" | awk -v n="$h ($v, $m build)" \
-          '{c = $1 + $2; printf "fuzz bench: %s: 1000 executions in %.2f s CPU, %.0f exec/s\n", n, c, 1000 / c}'
+        for rep in 1 2 3 4 5; do
+          { time $B/bench_${h}_${v}_$m -runs=10 $B/bench/in* >/dev/null 2>&1; } 2>&1
+        done | awk '{print $1 + $2}' | sort -n | awk -v n="$h ($v, $m build)" '{c[NR] = $1}
+          END {printf "fuzz bench: %s: 1000 executions in %.2f s CPU (median of 5), %.0f exec/s\n",
+            n, c[3], 1000 / c[3]}'
       done
     done
   done
