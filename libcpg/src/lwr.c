@@ -235,15 +235,44 @@ static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scala
     return cpg_exp(cpg_neg(cpg_mul(lwr->def.h, cpg_mul(d, d))));
 }
 
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
+/* cpg_nearest_index(x, dc) for a wrapped phase x in [0, 2pi) on a core
+ * without a divide instruction (Cortex-M0): dc is 2pi/N to 1/2 LSB, so
+ * x N / 2pi, from one multiply by 2^33 / (4 pi 65536) = 10430.4, is within
+ * 0.1 of the quotient (2x + dc) / (2 dc); one step either way makes it exact
+ * (checked, else the division). num N < 2^29 and (num N >> 11) 10430 < 2^32. */
+static int lwr_nearest_centre(cpg_scalar x, cpg_scalar dc, int n)
+{
+    /* x in [0, 2pi) (wrapped by every caller), dc = 2pi/N > 0 (init) */
+    const uint32_t num = 2u * (uint32_t)x + (uint32_t)dc, den = 2u * (uint32_t)dc;
+    uint32_t k = (((num * (uint32_t)n) >> 11) * 10430u) >> 22;
+    if (k * den > num)
+        --k;
+    else if (num - k * den >= den)
+        ++k;
+    if (k * den <= num && num - k * den < den)
+        return (int)k;
+    return cpg_nearest_index(x, dc);
+}
+#else
+static int lwr_nearest_centre(cpg_scalar x, cpg_scalar dc, int n)
+{
+    (void)n;
+    return cpg_nearest_index(x, dc);
+}
+#endif
+
 /* First kernel of the evaluation window around phi_w, in [0, N). */
 static int lwr_window_start(const cpg_lwr *lwr, cpg_scalar phi_w)
 {
-    int k_near = cpg_nearest_index(phi_w, lwr->dc);
-    int k0 = k_near - lwr->n_half;
-    k0 %= lwr->n_basis;
+    const int n = lwr->n_basis;
+    int k0 = lwr_nearest_centre(phi_w, lwr->dc, n) - lwr->n_half;
+    /* phi_w in [0, 2pi) puts the nearest centre in [0, N] and 0 <= n_half <= (N - 1) / 2
+     * puts k0 in (-N, N] (N itself when n_half = 0, N = 2): one step either way, no
+     * division (a library call on Cortex-M0) */
     if (k0 < 0)
-        k0 += lwr->n_basis;
-    return k0;
+        return k0 + n;
+    return k0 < n ? k0 : k0 - n;
 }
 
 /* Range of one sample: phase and target within +-CPG_VALUE_MAX, amplitude
@@ -287,30 +316,66 @@ static cpg_scalar lwr_inv_den(cpg_scalar den)
     return den > CPG_S(1e-4) ? cpg_recip(den) : CPG_S(0.0);
 }
 
+cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar phi, cpg_scalar ra,
+                                cpg_scalar rb, cpg_scalar *fa, cpg_scalar *fb)
+{
+    CPG_CHECK(a != NULL && b != NULL && fa != NULL && fb != NULL, CPG_ERR_ARG);
+    if (b->n_basis != a->n_basis || b->n_half != a->n_half || b->def.h != a->def.h ||
+        b->def.kernel != a->def.kernel)
+        return CPG_ERR_ARG;
+    /* one compare per input on the tick path (a NaN fails it); the status only if one fails */
+    if (!(cpg_abs(phi) <= CPG_VALUE_MAX && cpg_abs(ra) <= CPG_LWR_R_MAX &&
+          cpg_abs(rb) <= CPG_LWR_R_MAX))
+        return cpg_status_worst(lwr_check_sample(phi, ra, CPG_S(0.0)),
+                                lwr_check_sample(phi, rb, CPG_S(0.0)));
+    cpg_scalar f[2];
+    cpg_lwr_pair_eval(a, b, phi, ra, rb, f);
+    *fa = f[0];
+    *fb = f[1];
+    return CPG_OK;
+}
+
+void cpg_lwr_pair_eval(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar phi, cpg_scalar ra,
+                       cpg_scalar rb, cpg_scalar f[2])
+{
+    const cpg_scalar phi_w = cpg_wrap_2pi(phi);
+    cpg_scalar cs, sn;
+    cpg_sincos(phi_w, &sn, &cs);
+    const cpg_scalar cphi = cs, sphi = sn; /* in registers through the loop */
+    const int n_win = 2 * a->n_half + 1;
+    const int n = a->n_basis;
+    int k = lwr_window_start(a, phi_w);
+    cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0), b0 = CPG_S(0.0), b1 = CPG_S(0.0);
+    cpg_scalar den = CPG_S(0.0); /* every sum in cpg_lwr_predict's order */
+    /* the tick's case, von Mises from the tables, without lwr_psi's per-kernel
+     * dispatch (the same expression, so the same bits) */
+    const bool tables = a->def.kernel == CPG_KERNEL_VON_MISES && a->cos_c != NULL;
+    const cpg_scalar h = a->def.h;
+    for (int i = 0; i < n_win; ++i)
+    {
+        const cpg_scalar psi =
+            tables ? cpg_exp(cpg_mul(h, cpg_sub(cpg_add(cpg_mul_unit(a->cos_c[k], cphi),
+                                                        cpg_mul_unit(a->sin_c[k], sphi)),
+                                                CPG_S(1.0))))
+                   : lwr_psi(a, k, phi_w, cphi, sphi);
+        a0 = cpg_add(a0, cpg_mul_unit(a->w[2 * k], psi));
+        a1 = cpg_add(a1, cpg_mul_unit(a->w[2 * k + 1], psi));
+        b0 = cpg_add(b0, cpg_mul_unit(b->w[2 * k], psi));
+        b1 = cpg_add(b1, cpg_mul_unit(b->w[2 * k + 1], psi));
+        den = cpg_add(den, psi);
+        if (++k == n)
+            k = 0;
+    }
+    const cpg_scalar inv_den = lwr_inv_den(den);
+    f[0] = lwr_f(a0, a1, inv_den, cphi, sphi, ra);
+    f[1] = lwr_f(b0, b1, inv_den, cphi, sphi, rb);
+}
+
 cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f)
 {
     CPG_CHECK(lwr != NULL && f != NULL, CPG_ERR_ARG);
-    const cpg_status s = lwr_check_sample(phi, r, CPG_S(0.0));
-    if (s != CPG_OK)
-        return s;
-    const cpg_scalar phi_w = cpg_wrap_2pi(phi);
-    cpg_scalar cphi, sphi;
-    cpg_sincos(phi_w, &sphi, &cphi);
-    const int n_win = 2 * lwr->n_half + 1;
-    int k = lwr_window_start(lwr, phi_w);
-    cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0);
-    cpg_scalar den = CPG_S(0.0);
-    for (int i = 0; i < n_win; ++i)
-    {
-        const cpg_scalar psi = lwr_psi(lwr, k, phi_w, cphi, sphi);
-        a0 = cpg_add(a0, cpg_mul_unit(lwr->w[2 * k], psi));
-        a1 = cpg_add(a1, cpg_mul_unit(lwr->w[2 * k + 1], psi));
-        den = cpg_add(den, psi);
-        if (++k == lwr->n_basis)
-            k = 0;
-    }
-    *f = lwr_f(a0, a1, lwr_inv_den(den), cphi, sphi, r);
-    return CPG_OK;
+    cpg_scalar unused;
+    return cpg_lwr_predict_pair(lwr, lwr, phi, r, r, f, &unused); /* one copy of eq (6) */
 }
 
 /* Keep P symmetric positive definite and bounded by p0 (docs/paper.md 1.5). */
@@ -394,12 +459,12 @@ static void lwr_rls_kernel(cpg_lwr *lwr, int k, cpg_scalar psi, cpg_scalar x0, c
         ++lwr->n_skipped;
         return;
     }
-    lwr_bound_p(q, lwr_p_of(lwr->def.p0));
     w[0] = n0;
     w[1] = n1;
     p[0] = q[0];
     p[1] = q[1];
     p[2] = q[2];
+    lwr_bound_p(p, lwr_p_of(lwr->def.p0)); /* in place: no copy of P_k in this frame */
     ++lwr->n_updates;
 }
 
