@@ -6,11 +6,11 @@
 # libcpg/include headers, with the branches not taken, once per build of the
 # library (float, Q16.16, Q16.16 with the Cortex-M0 arithmetic). Fails if a
 # build's branch coverage is below its gate: the figure reached when the gate
-# was set less about 3 branches (float 97.4 %, q16 97.1 %, q16m0 97.3 % on
+# was set less about 3 branches (float 97.7 %, q16 97.4 %, q16m0 97.4 % on
 # 2026-12-16); `bash scripts/coverage.sh 0` only reports.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-declare -A gate=([float]=97.1 [q16]=96.8 [q16m0]=97.0)
+declare -A gate=([float]=97.4 [q16]=97.1 [q16m0]=97.1)
 if [ $# -gt 0 ]; then for v in float q16 q16m0; do gate[$v]=$1; done; fi
 B=build/coverage
 cmake -S . -B $B -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_COMPILER=gcc \
