@@ -193,16 +193,30 @@ static int test_scalar_fixed_arithmetic(void)
 
 /* The whole raw range, rails and the split arithmetic's internal carries
  * (Cortex-M0 variant) included: add, sub, mul_shift and div_shift against
- * references written here, long double products (exact: 64-bit mantissa) and
- * an int64 quotient rounded by its remainder. Operands: the edges below and
- * seeded values of every bit length, both signs. */
-static int64_t sat_ref(long double x)
+ * references written here in exact int64 arithmetic (|a b| <= 2^62): a floor
+ * division for the products, a quotient rounded by its remainder for the
+ * divisions. Operands: the edges below and seeded values of every bit length,
+ * both signs. */
+static int64_t sat_ref(int64_t x)
 {
-    if (x > (long double)CPG_SCALAR_MAX)
+    if (x > CPG_SCALAR_MAX)
         return CPG_SCALAR_MAX;
-    if (x < (long double)CPG_SCALAR_MIN)
+    if (x < CPG_SCALAR_MIN)
         return CPG_SCALAR_MIN;
-    return (int64_t)x;
+    return x;
+}
+
+static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
+{
+    const int64_t q = n / d;
+    return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+
+/* floor(a b / 2^shift + 1/2), saturated */
+static int64_t mul_ref(int32_t a, int32_t b, int shift)
+{
+    const int64_t w = (int64_t)1 << shift;
+    return sat_ref(floor_div((int64_t)a * b + w / 2, w));
 }
 
 static int64_t div_ref(int32_t a, int32_t b, int shift)
@@ -214,7 +228,7 @@ static int64_t div_ref(int32_t a, int32_t b, int shift)
     const int64_t ar = r < 0 ? -r : r, ab = b < 0 ? -(int64_t)b : (int64_t)b;
     if (2 * ar >= ab) /* ties away from zero */
         q += ((n < 0) != (b < 0)) ? -1 : 1;
-    return sat_ref((long double)q);
+    return sat_ref(q);
 }
 
 static int test_scalar_fixed_full_range(void)
@@ -248,15 +262,11 @@ static int test_scalar_fixed_full_range(void)
         for (int j = 0; j < N; ++j)
         {
             const int32_t a = v[i], b = v[j];
-            CPG_ENSURE(cpg_add(a, b) == sat_ref((long double)a + (long double)b));
-            CPG_ENSURE(cpg_sub(a, b) == sat_ref((long double)a - (long double)b));
-            const long double p = (long double)a * (long double)b;
-            CPG_ENSURE(cpg_mul(a, b) == sat_ref(floorl(p / 65536.0L + 0.5L)));
+            CPG_ENSURE(cpg_add(a, b) == sat_ref((int64_t)a + b));
+            CPG_ENSURE(cpg_sub(a, b) == sat_ref((int64_t)a - b));
+            CPG_ENSURE(cpg_mul(a, b) == mul_ref(a, b, 16));
             for (size_t k = 0; k < sizeof mshift / sizeof mshift[0]; ++k)
-            {
-                const long double w = ldexpl(1.0L, mshift[k]);
-                CPG_ENSURE(cpg_mul_shift(a, b, mshift[k]) == sat_ref(floorl(p / w + 0.5L)));
-            }
+                CPG_ENSURE(cpg_mul_shift(a, b, mshift[k]) == mul_ref(a, b, mshift[k]));
             for (size_t k = 0; k < sizeof dshift / sizeof dshift[0]; ++k)
                 CPG_ENSURE(cpg_div_shift(a, b, dshift[k]) == div_ref(a, b, dshift[k]));
             CPG_ENSURE(cpg_is_saturated(a) == (a >= CPG_SCALAR_MAX || a == CPG_SCALAR_MIN));
