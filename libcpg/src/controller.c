@@ -42,7 +42,16 @@ cpg_controller_def cpg_controller_default_def(void)
 {
     cpg_controller_def d;
     memset(&d, 0, sizeof d);
-    d.lwr = cpg_lwr_default_def();
+    /* field by field: a struct copy may carry the callee's padding bytes, and a def is
+     * compared byte for byte (tests/python/test_bindings.py) */
+    const cpg_lwr_def lwr = cpg_lwr_default_def();
+    d.lwr.n_basis = lwr.n_basis;
+    d.lwr.kernel = lwr.kernel;
+    d.lwr.h = lwr.h;
+    d.lwr.psi_min = lwr.psi_min;
+    d.lwr.lambda = lwr.lambda;
+    d.lwr.p0 = lwr.p0;
+    d.lwr.internal_cookie = lwr.internal_cookie;
     d.lwr.learn = false;
     d.weights[CPG_TYPE_HIP] = NULL;
     d.weights[CPG_TYPE_KNEE] = NULL;
@@ -63,6 +72,9 @@ cpg_controller_def cpg_controller_default_def(void)
     d.startup_leg = CPG_LEG_LEFT;
     d.phase_coupling = CPG_S(0.0); /* the paper's reset-only network */
     d.phase_error_max = CPG_S(0.5);
+    d.level_gain = CPG_S(0.0); /* the paper: no calibration */
+    d.level_shank_ratio = CPG_S(1.0);
+    d.level_offset_max = CPG_S(0.02);
     d.q_limit = CPG_S(6.28318530717959);
     d.dt_max = CPG_S(0.02);
     d.learn_every = 4; /* one joint's RLS update per tick (controller.h) */
@@ -174,6 +186,10 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
                          cpg_check_range(d->startup_timeout, CPG_S(0.0), CPG_CONTROLLER_TIME_MAX));
     s = cpg_status_worst(s, cpg_check_range(d->phase_coupling, CPG_S(0.0), CPG_S(1000.0)));
     s = cpg_status_worst(s, cpg_check_range(d->phase_error_max, CPG_S(1e-3), CPG_PI));
+    s = cpg_status_worst(s, cpg_check_range(d->level_gain, CPG_S(0.0), CPG_S(1.0)));
+    s = cpg_status_worst(
+        s, cpg_check_range(d->level_shank_ratio, CPG_S(1e-3), CPG_CONTROLLER_SHANK_RATIO_MAX));
+    s = cpg_status_worst(s, cpg_check_range(d->level_offset_max, CPG_S(0.0), CPG_S(0.5)));
     s = cpg_status_worst(s, cpg_check_range(d->q_limit, CPG_S(1e-3), CPG_S(1000.0)));
     s = cpg_status_worst(s, cpg_check_range(d->dt_max, CPG_DT_MIN, CPG_DT_MAX));
     if (s != CPG_OK)
@@ -285,6 +301,9 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     ctl->def.startup_leg = def->startup_leg;
     ctl->def.phase_coupling = def->phase_coupling;
     ctl->def.phase_error_max = def->phase_error_max;
+    ctl->def.level_gain = def->level_gain;
+    ctl->def.level_shank_ratio = def->level_shank_ratio;
+    ctl->def.level_offset_max = def->level_offset_max;
     ctl->def.q_limit = def->q_limit;
     ctl->def.dt_max = def->dt_max;
     ctl->def.learn = def->lwr.learn;
@@ -325,6 +344,7 @@ void cpg_controller_reset(cpg_controller *ctl)
         ctl->q_start[j] = CPG_S(0.0);
     }
     ctl->time = CPG_S(0.0);
+    ctl->hip_offset = CPG_S(0.0);
 #if defined(CPG_FIXED_POINT)
     ctl->time_sub = 0x800u;
 #endif
@@ -382,6 +402,13 @@ CPG_NOINLINE static cpg_status controller_enter_walk(cpg_controller *ctl, const 
     return s;
 }
 
+/* Joint j's angle reading, a hip's less the level calibration's estimate (0 when it is
+ * off); no copy of the sensors, which would grow the tick's stack. */
+static cpg_scalar controller_q(const cpg_controller *ctl, const cpg_sensors *in, int j)
+{
+    return (j & 1) == 0 ? cpg_sub(in->q[j], ctl->hip_offset) : in->q[j]; /* L_HIP 0, R_HIP 2 */
+}
+
 /* Phase coupling: shift every phase by k_c dt clamp(dphi_r), dphi_r the
  * stance hip's tracking error over the slope of its pattern (q_des, qd_des of
  * the last tick; dq_des/dphi = qd_des / omega_hat). |shift| <= phase_error_max
@@ -398,10 +425,36 @@ CPG_NOINLINE static cpg_status controller_phase_couple(cpg_controller *ctl, cons
     const cpg_scalar slope_w = signed_by(sign, ctl->dmp[j].ydot); /* dq_des/dphi * omega_hat */
     if (cpg_abs(slope_w) < cpg_mul(CPG_S(0.05), ctl->gait.omega_hat))
         return CPG_OK; /* near a turning point the estimate is ill-conditioned */
-    const cpg_scalar err = cpg_sub(in->q[j], signed_by(sign, ctl->dmp[j].y));
+    const cpg_scalar err = cpg_sub(controller_q(ctl, in, j), signed_by(sign, ctl->dmp[j].y));
     const cpg_scalar dphi_r = cpg_clamp(cpg_div(cpg_mul(err, ctl->gait.omega_hat), slope_w),
                                         cpg_neg(d->phase_error_max), d->phase_error_max);
     return cpg_gait_shift_phase(&ctl->gait, cpg_tstep_mul(cpg_mul(d->phase_coupling, dphi_r), ts));
+}
+
+/* Hip level calibration at a heel strike (controller.h): in is already corrected by the
+ * current estimate. The slope of the line between the feet in the torso frame, legs of
+ * thigh 1 and shank r: thigh angle from the downward vertical th = -q_hip (forward +),
+ * shank sh = th - q_knee, foot (sin th + r sin sh, -(cos th + r cos sh)). Feet less than
+ * 0.1 thigh lengths apart in x give no slope: the estimate is left as it is. */
+CPG_NOINLINE static void controller_level(cpg_controller *ctl, const cpg_sensors *in)
+{
+    const cpg_controller_kept *d = &ctl->def;
+    if (d->level_gain <= CPG_S(0.0))
+        return;
+    cpg_scalar dx = CPG_S(0.0), dy = CPG_S(0.0);
+    for (int j = CPG_JOINT_L_HIP; j <= CPG_JOINT_R_HIP; j += 2)
+    {
+        const cpg_scalar th = cpg_neg(controller_q(ctl, in, j));
+        const cpg_scalar sh = cpg_sub(th, in->q[j + 1]);
+        const cpg_scalar x = cpg_add(cpg_sin(th), cpg_mul(d->level_shank_ratio, cpg_sin(sh)));
+        const cpg_scalar y = cpg_add(cpg_cos(th), cpg_mul(d->level_shank_ratio, cpg_cos(sh)));
+        dx = j == CPG_JOINT_L_HIP ? cpg_neg(x) : cpg_add(dx, x); /* x_R - x_L */
+        dy = j == CPG_JOINT_L_HIP ? y : cpg_sub(dy, y);          /* y_R - y_L (y = -...) */
+    }
+    if (cpg_abs(dx) < CPG_S(0.1))
+        return;
+    ctl->hip_offset = cpg_clamp(cpg_sub(ctl->hip_offset, cpg_div(cpg_mul(d->level_gain, dy), dx)),
+                                cpg_neg(d->level_offset_max), d->level_offset_max);
 }
 
 /* Start-up: true when the CPG should take over (touchdown of the lifted leading
@@ -468,7 +521,7 @@ static cpg_status controller_teach(cpg_controller *ctl, int j, const cpg_sensors
     const cpg_scalar sign = ctl->def.sign[t];
     cpg_scalar f_target = CPG_S(0.0);
     cpg_status s =
-        cpg_dmp_teach_z(&ctl->dmp[j], &ctl->teach_z[j], signed_by(sign, in->q[j]),
+        cpg_dmp_teach_z(&ctl->dmp[j], &ctl->teach_z[j], signed_by(sign, controller_q(ctl, in, j)),
                         signed_by(sign, in->qd[j]), ctl->gait.omega_hat, ts.dt, &f_target);
     /* round-robin (controller.h): this joint's slot of the learn_every ticks */
     if (s == CPG_OK && j % ctl->def.learn_every == ctl->learn_slot)
@@ -540,8 +593,8 @@ CPG_NOINLINE static cpg_status controller_track(cpg_controller *ctl, const cpg_s
     {
         if (!cpg_bounded(out->q_des[j]) || !cpg_bounded(out->qd_des[j]))
             return CPG_ERR_NUMERIC;
-        out->torque[j] =
-            cpg_pd_law(&ctl->pd[j], out->q_des[j], out->qd_des[j], in->q[j], in->qd[j]);
+        out->torque[j] = cpg_pd_law(&ctl->pd[j], out->q_des[j], out->qd_des[j],
+                                    controller_q(ctl, in, j), in->qd[j]);
         if (!(cpg_abs(out->torque[j]) <= ctl->pd[j].def.tau_max))
             return CPG_ERR_NUMERIC;
     }
@@ -558,14 +611,15 @@ CPG_NOINLINE static cpg_status controller_fail(const cpg_controller *ctl, cpg_ou
     return s;
 }
 
-static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *in, cpg_tstep ts,
+static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *raw, cpg_tstep ts,
                                   cpg_output *out)
 {
-    CPG_CHECK(ctl != NULL && in != NULL && out != NULL, CPG_ERR_ARG);
+    CPG_CHECK(ctl != NULL && raw != NULL && out != NULL, CPG_ERR_ARG);
     cpg_status s =
-        ctl->mode == CPG_MODE_FAULT ? CPG_ERR_STATE : controller_check_sensors(ctl, in, ts);
+        ctl->mode == CPG_MODE_FAULT ? CPG_ERR_STATE : controller_check_sensors(ctl, raw, ts);
     if (s != CPG_OK)
         return controller_fail(ctl, out, s); /* the state is unchanged */
+    const cpg_sensors *in = raw;
     out->heel_strike = CPG_LEG_NONE;
     out->t_step = CPG_S(0.0);
     out->phi_before = CPG_S(0.0);
@@ -580,10 +634,17 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *in, cp
         s = controller_enter_walk(ctl, in, out);
     if (ctl->mode == CPG_MODE_STARTUP)
         controller_startup(ctl, out);
-    else if (s == CPG_OK)
+    bool struck = false; /* a heel strike of the network this tick */
+    if (ctl->mode != CPG_MODE_STARTUP && s == CPG_OK)
+    {
+        const uint32_t steps = ctl->gait.steps;
         s = controller_cpg(ctl, in, ts, out);
+        struck = ctl->gait.steps != steps;
+    }
     if (s == CPG_OK)
         s = controller_track(ctl, in, out);
+    if (s == CPG_OK && struck)
+        controller_level(ctl, in); /* for the next tick: this one used the estimate before */
     if (s != CPG_OK)
     {
         ctl->mode = CPG_MODE_FAULT; /* the inputs were valid: the state went bad, safe stop */

@@ -391,18 +391,30 @@ static int test_controller_bad_defs(void)
     bad.internal_cookie = 7;
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_ARG);
     CPG_ENSURE(cpg_test_asserts == a0 + 4);
-    for (int k = 0; k < 21; ++k)
+    for (int k = 0; k < 25; ++k)
     {
         bad = d;
         switch (k)
         {
         case 18:
-            bad.learn_every = 0; /* controller.h: 1, 2 or 4 */
+            bad.level_gain = S(-0.1);
             break;
         case 19:
-            bad.learn_every = 3;
+            bad.level_gain = S(1.5);
             break;
         case 20:
+            bad.level_shank_ratio = S(0.0);
+            break;
+        case 21:
+            bad.level_offset_max = S(0.6);
+            break;
+        case 22:
+            bad.learn_every = 0; /* controller.h: 1, 2 or 4 */
+            break;
+        case 23:
+            bad.learn_every = 3;
+            break;
+        case 24:
             bad.learn_every = 8;
             break;
         case 14:
@@ -487,6 +499,9 @@ static int test_controller_bad_defs(void)
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
     bad = d;
     bad.phase_error_max = cpg_test_inf();
+    ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
+    bad = d;
+    bad.level_gain = cpg_test_nan();
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, w_nan, 2 * NB),
                          CPG_ERR_NUMERIC);
@@ -635,6 +650,134 @@ static int test_controller_phase_coupling(void)
 {
     CPG_ENSURE(phase_coupling_on(CPG_LEG_LEFT) == 0);
     CPG_ENSURE(phase_coupling_on(CPG_LEG_RIGHT) == 0);
+    return 0;
+}
+
+/* hip_offset after the first tick (a left heel strike) of a fresh controller whose
+ * sensors read q: -gain * slope(q) (controller.h), with the clamp wide open. */
+static int level_after_strike(const cpg_scalar *q, double gain, double ratio, double *offset)
+{
+    cpg_controller_def d = walk_def(false);
+    d.level_gain = S(gain);
+    d.level_shank_ratio = S(ratio);
+    d.level_offset_max = S(0.5);
+    cpg_controller ctl;
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    memcpy(in.q, q, sizeof in.q);
+    contacts(0, in.contact);
+    cpg_output out;
+    CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+    CPG_ENSURE(out.heel_strike == CPG_LEG_LEFT);
+    *offset = D(ctl.hip_offset);
+    return 0;
+}
+
+/* The slope of the level calibration against geometry: mirror-image legs are level; the
+ * chord of a straight leg swung by 0.5 rad about the hip beside a vertical one has the
+ * slope tan(0.25) (isosceles triangle); a common hip error e rotates both legs, so the
+ * slope becomes tan(atan(slope) - e) whatever the knees; feet above each other (|dx| <
+ * 0.1 thigh lengths) give no update. */
+static int test_controller_level_geometry(void)
+{
+#if defined(CPG_FIXED_POINT)
+    const double tol = 4e-4; /* table sin/cos (scalar.c) through a division by ~0.5 */
+#else
+    const double tol = 2e-6;
+#endif
+    const double g = 0.5;
+    double c = 1.0;
+    const cpg_scalar mirror[CPG_JOINT_COUNT] = {S(-0.3), S(0.2), S(0.3), S(-0.2)};
+    CPG_ENSURE(level_after_strike(mirror, g, 0.95, &c) == 0);
+    CPG_ENSURE_NEAR(c, 0.0, tol);
+    const cpg_scalar chord[CPG_JOINT_COUNT] = {S(0.0), S(0.0), S(-0.5), S(0.0)};
+    CPG_ENSURE(level_after_strike(chord, g, 1.0, &c) == 0);
+    CPG_ENSURE_NEAR(c, -g * tan(0.25), tol);
+    const cpg_scalar above[CPG_JOINT_COUNT] = {S(0.1), S(0.3), S(0.12), S(0.33)}; /* dx -0.065 */
+    CPG_ENSURE(level_after_strike(above, g, 1.0, &c) == 0);
+    CPG_ENSURE(c == 0.0);
+    uint32_t seed = 12345u;
+    for (int n = 0; n < 10; ++n)
+    {
+        double u[6];
+        for (int k = 0; k < 6; ++k)
+        {
+            seed = seed * 1664525u + 1013904223u;
+            u[k] = (double)(seed >> 8) / 16777216.0; /* uniform in [0, 1) */
+        }
+        const double e = 0.04 * (u[0] - 0.5), r = 0.5 + u[1];
+        cpg_scalar a[CPG_JOINT_COUNT], b[CPG_JOINT_COUNT];
+        a[CPG_JOINT_L_HIP] = S(-0.2 - 0.2 * u[2]);
+        a[CPG_JOINT_R_HIP] = S(0.2 + 0.2 * u[3]);
+        a[CPG_JOINT_L_KNEE] = S(0.4 * u[4]);
+        a[CPG_JOINT_R_KNEE] = S(0.4 * u[5]);
+        memcpy(b, a, sizeof a);
+        b[CPG_JOINT_L_HIP] = S(D(a[CPG_JOINT_L_HIP]) + e);
+        b[CPG_JOINT_R_HIP] = S(D(a[CPG_JOINT_R_HIP]) + e);
+        double ca = 0.0, cb = 0.0;
+        CPG_ENSURE(level_after_strike(a, g, r, &ca) == 0);
+        CPG_ENSURE(level_after_strike(b, g, r, &cb) == 0);
+        CPG_ENSURE_NEAR(cb, -g * tan(atan(-ca / g) - e), 2.0 * tol);
+    }
+    return 0;
+}
+
+/* Hip level calibration: the hips read a level double-support posture (mirror-image
+ * legs) plus a common error e. The corrected legs are that posture rotated by
+ * e - c, whose foot slope is -tan(e - c) (test_controller_level_geometry), so each heel strike
+ * gives c <- clamp(c + g tan(e - c), +-level_offset_max); between strikes c holds, and
+ * the PD sees the corrected hip angle. Off (gain 0) c stays 0. */
+static int test_controller_level(void)
+{
+#if defined(CPG_FIXED_POINT)
+    const double tol = 1e-3;
+#else
+    const double tol = 1e-5;
+#endif
+    const double g = 0.5, cmax = 0.02;
+    const double errors[2] = {0.015, -0.05}; /* within the clamp, beyond it */
+    for (int c_i = 0; c_i < 3; ++c_i)
+    {
+        const double e = errors[c_i == 2 ? 0 : c_i];
+        cpg_controller_def d = walk_def(false);
+        d.level_gain = S(c_i == 2 ? 0.0 : g);
+        d.level_offset_max = S(cmax);
+        d.level_shank_ratio = S(0.95);
+        cpg_controller ctl;
+        CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+        cpg_sensors in;
+        memset(&in, 0, sizeof in);
+        in.q[CPG_JOINT_L_HIP] = S(-0.25 + e);
+        in.q[CPG_JOINT_R_HIP] = S(0.25 + e);
+        in.q[CPG_JOINT_L_KNEE] = S(0.0); /* straight legs: mirror images */
+        in.q[CPG_JOINT_R_KNEE] = S(0.0);
+        cpg_output out;
+        double c = 0.0;
+        int strikes = 0;
+        for (long i = 0; i < 8 * T_TICKS; ++i)
+        {
+            const double c_used = c; /* this tick's correction: the update is for the next */
+            contacts(i, in.contact);
+            CPG_ENSURE_OK(cpg_controller_tick(&ctl, &in, S(DT), &out));
+            if (out.heel_strike != CPG_LEG_NONE && c_i != 2)
+            {
+                c = fmax(-cmax, fmin(cmax, c + g * tan(e - c)));
+                ++strikes;
+            }
+            CPG_ENSURE_NEAR(D(ctl.hip_offset), c, tol);
+            /* the PD of the left hip acts on the corrected reading */
+            const double kp = D(d.pd[CPG_TYPE_HIP].kp), kd = D(d.pd[CPG_TYPE_HIP].kd);
+            const double tau =
+                kp * (D(out.q_des[0]) - (D(in.q[0]) - c_used)) + kd * D(out.qd_des[0]);
+            if (fabs(tau) < D(d.pd[CPG_TYPE_HIP].tau_max))
+                CPG_ENSURE_NEAR(D(out.torque[0]), tau, TOL_TAU + kp * tol);
+        }
+        if (c_i == 0)
+            CPG_ENSURE(strikes >= 7 && fabs(c - e) < 1e-3); /* converged to the error */
+        if (c_i == 1)
+            CPG_ENSURE(c == -cmax);
+    }
     return 0;
 }
 
@@ -1331,6 +1474,8 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_more_refusals);
     CPG_RUN(test_controller_run_us_arguments);
     CPG_RUN(test_controller_phase_coupling);
+    CPG_RUN(test_controller_level);
+    CPG_RUN(test_controller_level_geometry);
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_forcing_per_joint);
     CPG_RUN(test_controller_online_learning);
