@@ -124,8 +124,11 @@ cpg_status cpg_dmp_teach_z(const cpg_dmp *dmp, cpg_scalar *z, cpg_scalar y_demo,
         f = cpg_sub(tau_ydot, *z);
     else
         f = cpg_sub(tau_ydot, cpg_mul(dmp->def.beta_z, cpg_sub(dmp->y_m, y_demo)));
-    const cpg_scalar z_new = cpg_add(*z, cpg_mul(cpg_mul(omega, dt), dmp_z_rate(dmp, y_demo, *z)));
-    if (!cpg_bounded(f) || !cpg_bounded(z_new))
+    const cpg_scalar rate = dmp_z_rate(dmp, y_demo, *z);
+    const cpg_scalar z_new = cpg_add(*z, cpg_mul(cpg_mul(omega, dt), rate));
+    /* a rate beyond +-CPG_VALUE_MAX diverged (as in the step): in Q16.16 it
+     * saturated, and z would be bounded but wrong */
+    if (!cpg_bounded(f) || !cpg_bounded(z_new) || !cpg_bounded(rate))
         return CPG_ERR_NUMERIC;
     *f_target = f;
     *z = z_new;

@@ -120,6 +120,32 @@ static int test_scalar_sqrt_log_acos(void)
         const cpg_scalar c = S(i / 1000.0);
         CPG_ENSURE(near(D(cpg_acos(c)), acos(D(c)), TOL_ACOS));
     }
+#if defined(CPG_FIXED_POINT)
+    /* scalar.h: sqrt 0 and log CPG_SCALAR_MIN for x <= 0 */
+    CPG_ENSURE(cpg_sqrt(0) == 0 && cpg_sqrt(S(-4.0)) == 0 && cpg_sqrt(CPG_SCALAR_MIN) == 0);
+    CPG_ENSURE(cpg_log(0) == CPG_SCALAR_MIN && cpg_log(S(-1.0)) == CPG_SCALAR_MIN);
+#endif
+    return 0;
+}
+
+/* cpg_nearest_index is floor(x / step + 1/2): on a grid of x and steps where
+ * x / step is exact in both builds (steps of powers of two, x on a 1/64 grid),
+ * negative x and steps and the fixed build's long path (2 x + step beyond
+ * 32 bits) included; an index beyond the int range (float only) saturates. */
+static int test_scalar_nearest_index(void)
+{
+    static const double steps[] = {0.25, 1.0, 4.0, -1.0, 16384.0};
+    for (size_t k = 0; k < sizeof steps / sizeof steps[0]; ++k)
+        for (int i = -64 * 40; i <= 64 * 40; ++i)
+        {
+            const double x = (steps[k] > 1000.0 ? 512.0 : 1.0) * i / 64.0;
+            const double want = floor(x / steps[k] + 0.5);
+            CPG_ENSURE(cpg_nearest_index(S(x), S(steps[k])) == (int)want);
+        }
+#if !defined(CPG_FIXED_POINT)
+    CPG_ENSURE(cpg_nearest_index(1e10f, 1.0f) == INT32_MAX);
+    CPG_ENSURE(cpg_nearest_index(3e38f, 1e-30f) == INT32_MAX);
+#endif
     return 0;
 }
 
@@ -165,6 +191,89 @@ static int test_scalar_fixed_arithmetic(void)
     return 0;
 }
 
+/* The whole raw range, rails and the split arithmetic's internal carries
+ * (Cortex-M0 variant) included: add, sub, mul_shift and div_shift against
+ * references written here in exact int64 arithmetic (|a b| <= 2^62): a floor
+ * division for the products, a quotient rounded by its remainder for the
+ * divisions. Operands: the edges below and seeded values of every bit length,
+ * both signs. */
+static int64_t sat_ref(int64_t x)
+{
+    if (x > CPG_SCALAR_MAX)
+        return CPG_SCALAR_MAX;
+    if (x < CPG_SCALAR_MIN)
+        return CPG_SCALAR_MIN;
+    return x;
+}
+
+static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
+{
+    const int64_t q = n / d;
+    return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+
+/* floor(a b / 2^shift + 1/2), saturated */
+static int64_t mul_ref(int32_t a, int32_t b, int shift)
+{
+    const int64_t w = (int64_t)1 << shift;
+    return sat_ref(floor_div((int64_t)a * b + w / 2, w));
+}
+
+static int64_t div_ref(int32_t a, int32_t b, int shift)
+{
+    if (b == 0)
+        return a > 0 ? CPG_SCALAR_MAX : (a < 0 ? CPG_SCALAR_MIN : 0);
+    const int64_t n = (int64_t)a * ((int64_t)1 << shift);
+    int64_t q = n / b, r = n % b;
+    const int64_t ar = r < 0 ? -r : r, ab = b < 0 ? -(int64_t)b : (int64_t)b;
+    if (2 * ar >= ab) /* ties away from zero */
+        q += ((n < 0) != (b < 0)) ? -1 : 1;
+    return sat_ref(q);
+}
+
+static int test_scalar_fixed_full_range(void)
+{
+    enum
+    {
+        N_EDGE = 20,
+        N = 120
+    };
+    static const int32_t edge[N_EDGE] = {0,          1,          2,          0x7FFF,     0x8000,
+                                         0xFFFF,     0x10000,    0x10001,    0x1FFFF,    0xB504F,
+                                         0x7FFF8000, 0x3FFFFFFF, 0x40000000, 0x7FFFFFFE, INT32_MAX,
+                                         -1,         -0x8000,    -0x10000,   -INT32_MAX, INT32_MIN};
+    int32_t v[N];
+    uint32_t r = 987654321u;
+    for (int i = 0; i < N; ++i)
+    {
+        if (i < N_EDGE)
+        {
+            v[i] = edge[i];
+            continue;
+        }
+        r = r * 1664525u + 1013904223u;
+        const int bits = (int)(r >> 27); /* 0..31 */
+        r = r * 1664525u + 1013904223u;
+        const uint32_t m = bits == 0 ? 0u : (r >> (32 - bits)) | (1u << (bits - 1));
+        v[i] = (int32_t)((i & 1) ? 0u - m : m);
+    }
+    static const int mshift[] = {1, 8, 15, 16, 17, 24, 31}, dshift[] = {0, 8, 15, 16, 17, 24, 31};
+    for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j)
+        {
+            const int32_t a = v[i], b = v[j];
+            CPG_ENSURE(cpg_add(a, b) == sat_ref((int64_t)a + b));
+            CPG_ENSURE(cpg_sub(a, b) == sat_ref((int64_t)a - b));
+            CPG_ENSURE(cpg_mul(a, b) == mul_ref(a, b, 16));
+            for (size_t k = 0; k < sizeof mshift / sizeof mshift[0]; ++k)
+                CPG_ENSURE(cpg_mul_shift(a, b, mshift[k]) == mul_ref(a, b, mshift[k]));
+            for (size_t k = 0; k < sizeof dshift / sizeof dshift[0]; ++k)
+                CPG_ENSURE(cpg_div_shift(a, b, dshift[k]) == div_ref(a, b, dshift[k]));
+            CPG_ENSURE(cpg_is_saturated(a) == (a >= CPG_SCALAR_MAX || a == CPG_SCALAR_MIN));
+        }
+    return 0;
+}
+
 /* The fast paths are the general operations bit for bit: cpg_mul_unit is
  * cpg_mul for |u| <= 1 (and any a, rails included), cpg_recip is
  * cpg_div(1, d) for every d. */
@@ -206,8 +315,10 @@ int main(int argc, char **argv)
     CPG_RUN(test_scalar_float_polynomials);
 #endif
     CPG_RUN(test_scalar_sqrt_log_acos);
+    CPG_RUN(test_scalar_nearest_index);
 #if defined(CPG_FIXED_POINT)
     CPG_RUN(test_scalar_fixed_arithmetic);
+    CPG_RUN(test_scalar_fixed_full_range);
     CPG_RUN(test_scalar_fixed_fast_paths);
 #endif
     return cpg_test_finish(cpg_failures);

@@ -7,8 +7,21 @@
  *    controller byte for byte unchanged;
  *  - a failing init or set_weights leaves the controller and the whole
  *    storage byte for byte unchanged.
- * Built for float and Q16.16 by scripts/fuzz.sh. */
+ * Built for float and Q16.16 by scripts/fuzz.sh.
+ *
+ * Cost: an init or set_weights whose def and weights pass validation
+ * pre-runs 3 limit-cycle periods (3000 DMP steps per joint type,
+ * controller.c), the cost of hundreds of ticks, and a long input held dozens
+ * of them (88 % of the time in a long run, perf). So an input makes at most
+ * FZ_MAX_CALLS init and set_weights calls, of which at most FZ_MAX_RELOADS
+ * succeed; further such bytes are ticks. A successful call replaces the defs
+ * or the weights wholesale, so a later one starts no state the earlier ones
+ * could not, and the fuzzer still places the calls anywhere in the tick
+ * sequence (a failing call is checked against whatever state precedes it). */
 #include "fuzz_input.h"
+
+#define FZ_MAX_RELOADS 2
+#define FZ_MAX_CALLS 6
 
 #define MAX_STORE CPG_CONTROLLER_STORAGE_LEN(CPG_LWR_MAX_BASIS, 1)
 #define MAX_W (2 * CPG_LWR_MAX_BASIS)
@@ -139,9 +152,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(&ctl, &good, sizeof ctl);
     memcpy(store, store_pristine, sizeof store);
     const size_t storage_len = MAX_STORE - (fz_u8(&r) & 3) * 1000u;
+    int calls = 0, reloads = 0; /* init and set_weights calls of this input, successful ones */
     for (int op = 0; op < 300 && (r.n > 0 || op < 40); ++op)
     {
-        const uint8_t k = fz_u8(&r);
+        uint8_t k = fz_u8(&r);
+        if (k % 16 == 1 || k % 16 == 2)
+        {
+            if (calls >= FZ_MAX_CALLS || reloads >= FZ_MAX_RELOADS)
+                k = 0;
+            else
+                ++calls;
+        }
         if (k % 16 == 1)
         {
             cpg_controller_def d = cpg_controller_default_def();
@@ -149,6 +170,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             memcpy(&ctl_copy, &ctl, sizeof ctl);
             memcpy(store_copy, store, sizeof store);
             const cpg_status s = cpg_controller_init(&ctl, &d, store, storage_len);
+            reloads += s == CPG_OK;
             if (s != CPG_OK)
             {
                 FZ_CHECK(s == CPG_ERR_ARG || s == CPG_ERR_NUMERIC || s == CPG_ERR_STORAGE);
@@ -162,7 +184,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             fz_weights(&r, w_fz[t], 2 * ctl.lwr[t].n_basis);
             memcpy(&ctl_copy, &ctl, sizeof ctl);
             memcpy(store_copy, store, sizeof store);
-            if (cpg_controller_set_weights(&ctl, t, w_fz[t], MAX_W) != CPG_OK)
+            const cpg_status s = cpg_controller_set_weights(&ctl, t, w_fz[t], MAX_W);
+            reloads += s == CPG_OK;
+            if (s != CPG_OK)
             {
                 FZ_CHECK(memcmp(&ctl, &ctl_copy, sizeof ctl) == 0);
                 FZ_CHECK(memcmp(store, store_copy, sizeof store) == 0);
