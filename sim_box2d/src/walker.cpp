@@ -88,6 +88,23 @@ SensorParams sensor_params(const cpg_sim_config &c)
     s.seed = c.sensor_seed;
     return s;
 }
+
+// The joints and contacts both state views report (cpg_sim_state, cpg_sim_full_state).
+template <class State>
+void fill_joints(State *s, const Biped &biped, const std::array<double, 4> &tau)
+{
+    const auto q = biped.joint_angles();
+    const auto qd = biped.joint_speeds();
+    const auto c = biped.foot_contacts();
+    for (size_t j = 0; j < 4; ++j)
+    {
+        s->q[j] = q[j];
+        s->qd[j] = qd[j];
+        s->torque[j] = tau[j];
+    }
+    s->contact[0] = c[0];
+    s->contact[1] = c[1];
+}
 } // namespace
 
 Walker::Walker(const cpg_sim_config &cfg) : cfg_(cfg)
@@ -508,20 +525,10 @@ void Walker::check_fall()
 void Walker::state(cpg_sim_state *s) const
 {
     s->t = static_cast<double>(tick_) * cfg_.dt;
-    const auto q = biped_->joint_angles();
-    const auto qd = biped_->joint_speeds();
-    const auto c = biped_->foot_contacts();
-    for (size_t j = 0; j < 4; ++j)
-    {
-        s->q[j] = q[j];
-        s->qd[j] = qd[j];
-        s->torque[j] = tau_[j];
-    }
+    fill_joints(s, *biped_, tau_);
     s->hip_x = biped_->hip_x();
     s->hip_y = biped_->hip_y();
     s->omega_hat = omega_hat_;
-    s->contact[0] = c[0];
-    s->contact[1] = c[1];
     s->steps = steps_;
     s->mode = mode_;
     s->fell = fell_;
@@ -566,17 +573,7 @@ void Walker::full_state(cpg_sim_full_state *s) const
         const LinkState l = biped_->link_state(i);
         s->body[i] = cpg_sim_body_state{l.x, l.y, l.angle, l.vx, l.vy, l.omega};
     }
-    const auto q = biped_->joint_angles();
-    const auto qd = biped_->joint_speeds();
-    const auto c = biped_->foot_contacts();
-    for (size_t j = 0; j < 4; ++j)
-    {
-        s->q[j] = q[j];
-        s->qd[j] = qd[j];
-        s->torque[j] = tau_[j];
-    }
-    s->contact[0] = c[0];
-    s->contact[1] = c[1];
+    fill_joints(s, *biped_, tau_);
     s->hip_height = biped_->hip_y() - terrain_->height(biped_->hip_x());
     for (int leg = 0; leg < 2; ++leg)
     {
