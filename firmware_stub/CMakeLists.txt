@@ -35,7 +35,9 @@ set_target_properties(cpg PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 # measures the trade-off against plain -O3 and -Os): in lwr.c (kernel basis and
 # prediction) and osc.c, -Os with a larger inlining limit inlines the small
 # per-kernel helpers (lwr_psi, lwr_window_start, lwr_basis_matches, cpg_wrap_2pi)
-# without growing the cold paths; pd.c at -O2. The fixed-point build is -O3 (Release)
+# without growing the cold paths; pd.c at -O2; controller.c keeps -Os but takes -O2's
+# block layout (stc, the hot path falls through: 1,807 -> 1,797 instructions a tick
+# for 8 B). The fixed-point build is -O3 (Release)
 # with lwr.c at -O2: the on-line RLS chain (cpg_lwr_update > lwr_rls_kernel > lwr_bound_p)
 # takes 56 B less stack on the Cortex-M0, which keeps the learning tick under 512 B
 # (painted 552 -> 488 B, with controller_track out of line) for 50 instructions a tick.
@@ -47,7 +49,8 @@ if(_fw_source_opt STREQUAL "default")
     set(_fw_source_opt "lwr.c=-O2")
   else()
     set(_fw_source_opt "lwr.c=-Os --param=max-inline-insns-size=40"
-      "osc.c=-Os --param=max-inline-insns-size=40" "pd.c=-O2")
+      "osc.c=-Os --param=max-inline-insns-size=40" "pd.c=-O2"
+      "controller.c=-Os -freorder-blocks-algorithm=stc")
   endif()
 endif()
 foreach(_e IN LISTS _fw_source_opt)
