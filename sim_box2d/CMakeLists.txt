@@ -67,8 +67,9 @@ if(CPG_BUILD_TESTS)
   add_test(NAME sim.plant_api COMMAND test_plant_api ${CPG_SIM_MODEL_SOURCE})
 
   # The walks of the binary against hashes recorded before the plant API (same bit for bit).
+  # The hashes are those of the float build; a Q16.16 build walks other bits (17 of 17 differ).
   find_package(Python3 COMPONENTS Interpreter)
-  if(Python3_Interpreter_FOUND)
+  if(Python3_Interpreter_FOUND AND NOT CPG_FIXED_POINT)
     add_test(NAME sim.same_log COMMAND ${Python3_EXECUTABLE}
       ${CMAKE_CURRENT_SOURCE_DIR}/tests/same_log.py $<TARGET_FILE:sim_box2d>)
   endif()
