@@ -63,7 +63,7 @@ int main(void)
         }
         for (int leg = 0; leg < CPG_LEG_COUNT; ++leg)
             in.contact[leg] = foot_down(leg, t) != 0;
-        st = cpg_controller_tick(&ctl, &in, CPG_S(0.001), &out);
+        st = cpg_controller_tick_us(&ctl, &in, 1000u, &out); /* 1 ms, exact in both builds */
         if (st != CPG_OK)
         {
             fprintf(stderr, "tick %ld: %s\n", i, cpg_status_str(st));
