@@ -3,7 +3,8 @@
 # libFuzzer runs of the libcpg harnesses in tests/fuzz: the
 # controller (init + tick with fuzzed defs, weights, sensors and dt) and every
 # module, each built for float and Q16.16 with ASan + UBSan. Each run starts
-# from the committed corpus tests/fuzz/corpus/<harness> (read only; new inputs
+# from the committed corpus tests/fuzz/corpus/<harness> and, where there is one, the
+# long campaign's tests/fuzz/corpus/<harness>-long.tar.gz (read only; new inputs
 # go to build/fuzz/corpus-<harness>-<build>) and prints its executions.
 #   bash scripts/fuzz.sh                  600 s per harness and build
 #   bash scripts/fuzz.sh --ci             CI (scripts/test_all.sh): a fixed seed and a fixed
@@ -108,6 +109,14 @@ for h in "${harnesses[@]}"; do
     # --ci: from the committed corpus alone, whatever earlier runs left
     [ $ci = 1 ] && { work=$B/ci-corpus-$h-$v; rm -rf "$work"; }
     mkdir -p "$work"
+    # the long campaign's corpus (tests/fuzz/corpus/<harness>-long.tar.gz, libFuzzer -merge
+    # of its float and Q16.16 runs): read only, unpacked afresh for every run
+    seeds=("../../tests/fuzz/corpus/$h")
+    if [ -f "tests/fuzz/corpus/$h-long.tar.gz" ]; then
+      rm -rf "$B/seed-$h-long"; mkdir -p "$B/seed-$h-long"
+      tar -xzf "tests/fuzz/corpus/$h-long.tar.gz" -C "$B/seed-$h-long" --strip-components=1
+      seeds+=("seed-$h-long")
+    fi
     log=$exe.log
     limit=(-max_total_time="$secs")
     run=()
@@ -132,7 +141,7 @@ for h in "${harnesses[@]}"; do
     fi
     cpu0=$(awk '{print $16 + $17}' /proc/$$/stat) # CPU of reaped children [ticks]
     if ! (cd $B && "${run[@]}" "./$(basename "$exe")" "${limit[@]}" -print_final_stats=1 \
-        -timeout=10 -rss_limit_mb=2048 "$(basename "$work")" "../../tests/fuzz/corpus/$h") >"$log" 2>&1; then
+        -timeout=10 -rss_limit_mb=2048 "$(basename "$work")" "${seeds[@]}") >"$log" 2>&1; then
       tail -40 "$log"
       echo "fuzz: FINDING in $h ($v), see $log and $B/crash-*" >&2
       exit 1

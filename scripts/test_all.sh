@@ -39,7 +39,7 @@ if [ -f scripts/test_firmware.sh ]; then
   bash scripts/test_firmware.sh
 fi
 if [ -f scripts/fuzz.sh ]; then
-  echo "== libFuzzer harnesses, 5 s each on the committed corpus; libcpg branch coverage gate"
+  echo "== libFuzzer harnesses, 20,000 runs each from seed 1 on the committed corpus; libcpg branch coverage gate"
   bash scripts/fuzz.sh --ci
   bash scripts/coverage.sh
 fi
