@@ -396,39 +396,6 @@ static int test_controller_bad_defs(void)
         bad = d;
         switch (k)
         {
-        case 18:
-            bad.level_gain = S(-0.1);
-            break;
-        case 19:
-            bad.level_gain = S(1.5);
-            break;
-        case 20:
-            bad.level_shank_ratio = S(0.0);
-            break;
-        case 21:
-            bad.level_offset_max = S(0.6);
-            break;
-        case 22:
-            bad.learn_every = 0; /* controller.h: 1, 2 or 4 */
-            break;
-        case 23:
-            bad.learn_every = 3;
-            break;
-        case 24:
-            bad.learn_every = 8;
-            break;
-        case 14:
-            bad.phase_coupling = S(-1.0);
-            break;
-        case 15:
-            bad.phase_coupling = S(60.0); /* k_c dt_max = 1.2 > 1 */
-            break;
-        case 16:
-            bad.phase_error_max = S(0.0);
-            break;
-        case 17:
-            bad.phase_error_max = S(3.2); /* > pi */
-            break;
         case 0:
             bad.sign[CPG_TYPE_HIP] = S(0.5);
             break;
@@ -468,7 +435,40 @@ static int test_controller_bad_defs(void)
         case 12:
             bad.dmp[CPG_TYPE_KNEE].target = (cpg_dmp_target)9;
             break;
-        default:
+        case 14:
+            bad.phase_coupling = S(-1.0);
+            break;
+        case 15:
+            bad.phase_coupling = S(60.0); /* k_c dt_max = 1.2 > 1 */
+            break;
+        case 16:
+            bad.phase_error_max = S(0.0);
+            break;
+        case 17:
+            bad.phase_error_max = S(3.2); /* > pi */
+            break;
+        case 18:
+            bad.level_gain = S(-0.1);
+            break;
+        case 19:
+            bad.level_gain = S(1.5);
+            break;
+        case 20:
+            bad.level_shank_ratio = S(0.0);
+            break;
+        case 21:
+            bad.level_offset_max = S(0.6);
+            break;
+        case 22:
+            bad.learn_every = 0; /* controller.h: 1, 2 or 4 */
+            break;
+        case 23:
+            bad.learn_every = 3;
+            break;
+        case 24:
+            bad.learn_every = 8;
+            break;
+        default: /* 13 */
             bad.gait.internal_cookie = 0;
             break;
         }
