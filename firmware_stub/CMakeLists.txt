@@ -37,16 +37,17 @@ set_target_properties(cpg PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 # per-kernel helpers (lwr_psi, lwr_window_start, lwr_basis_matches, cpg_wrap_2pi)
 # without growing the cold paths; pd.c at -O2; controller.c keeps -Os but takes -O2's
 # block layout (stc, the hot path falls through: 1,807 -> 1,797 instructions a tick
-# for 8 B). The fixed-point build is -O3 (Release)
-# with lwr.c at -O2: the on-line RLS chain (cpg_lwr_update > lwr_rls_kernel > lwr_bound_p)
-# takes 56 B less stack on the Cortex-M0, which keeps the learning tick under 512 B
-# (painted 552 -> 488 B, with controller_track out of line) for 50 instructions a tick.
+# for 8 B). The fixed-point build is -O3 (Release) with dmp.c at -O2 (the
+# Cortex-M0 runtime tick 6,015 -> 5,995 instructions: fewer spills in the DMP
+# step). lwr.c was at -O2 for the learning tick's stack (the RLS chain's frames,
+# painted 552 -> 488 B); with the unchecked kernel window (src/lwr.c) -O3 keeps
+# it at 496 B and saves 32 instructions a tick, so it is back at -O3.
 set(CPG_FW_SOURCE_OPT "default" CACHE STRING
   "per-source optimisation of libcpg in the firmware build (file.c=flags;...)")
 set(_fw_source_opt "${CPG_FW_SOURCE_OPT}")
 if(_fw_source_opt STREQUAL "default")
   if(CPG_FIXED_POINT)
-    set(_fw_source_opt "lwr.c=-O2")
+    set(_fw_source_opt "dmp.c=-O2")
   else()
     set(_fw_source_opt "lwr.c=-Os --param=max-inline-insns-size=40"
       "osc.c=-Os --param=max-inline-insns-size=40" "pd.c=-O2"

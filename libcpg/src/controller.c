@@ -109,8 +109,8 @@ cpg_status cpg_controller_def_set_model(cpg_controller_def *def, int n_basis, cp
     cpg_status s = cpg_check_range(h, CPG_LWR_H_MIN, CPG_LWR_H_MAX);
     s = cpg_status_worst(s, cpg_check_range(alpha_z, CPG_DMP_GAIN_MIN, CPG_DMP_GAIN_MAX));
     s = cpg_status_worst(s, cpg_check_range(beta_z, CPG_DMP_GAIN_MIN, CPG_DMP_GAIN_MAX));
-    s = cpg_status_worst(s, cpg_check_values(w_hip, 2 * n_basis));
-    s = cpg_status_worst(s, cpg_check_values(w_knee, 2 * n_basis));
+    s = cpg_status_worst(s, cpg_lwr_check_weights(w_hip, 2 * n_basis));
+    s = cpg_status_worst(s, cpg_lwr_check_weights(w_knee, 2 * n_basis));
     if (s != CPG_OK)
         return s;
     def->lwr.n_basis = n_basis;
@@ -249,7 +249,7 @@ static cpg_status controller_probe(const cpg_controller_def *def, cpg_scalar cy[
     for (int t = 0; t < CPG_TYPE_COUNT && s == CPG_OK; ++t)
     {
         if (def->weights[t] != NULL)
-            s = cpg_check_values(def->weights[t], 2 * def->lwr.n_basis);
+            s = cpg_lwr_check_weights(def->weights[t], 2 * def->lwr.n_basis);
         if (s == CPG_OK)
             s = cpg_lwr_init_view(&view, &def->lwr, def->weights[t]);
         if (s == CPG_OK)
@@ -729,7 +729,7 @@ cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_s
         return CPG_ERR_STORAGE;
     if (ctl->def.weights_in_place)
         return CPG_ERR_STATE; /* the weights are the caller's, read only */
-    const cpg_status st = cpg_check_values(w, (int)len);
+    const cpg_status st = cpg_lwr_check_weights(w, (int)len);
     if (st != CPG_OK)
         return st;
     /* Pre-run the limit cycle on a view of the new weights (only read through

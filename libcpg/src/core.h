@@ -9,6 +9,9 @@
 /// Worst cpg_check_range status of n values against +-CPG_VALUE_MAX (CPG_OK,
 /// CPG_ERR_ARG for a value out of range, CPG_ERR_NUMERIC for a non-finite one).
 cpg_status cpg_check_values(const cpg_scalar *x, int n);
+/* n weights within +-CPG_LWR_WEIGHT_MAX (lwr.h): CPG_OK, CPG_ERR_ARG, or
+ * CPG_ERR_NUMERIC (non-finite) [rad]. */
+cpg_status cpg_lwr_check_weights(const cpg_scalar *w, int n);
 
 /// True if x is finite and within +-CPG_VALUE_MAX (a Q16.16 rail is outside).
 /// One compare: NaN and inf fail it (no isfinite call, which newlib makes a
@@ -82,6 +85,11 @@ void cpg_lwr_pair_eval(const struct cpg_lwr *a, const struct cpg_lwr *b, cpg_sca
 struct cpg_osc;
 /// cpg_osc_step_ts for a step the caller validated (cpg_tstep_check): no checks.
 void cpg_osc_advance(struct cpg_osc *osc, cpg_tstep ts);
+#if defined(CPG_FIXED_POINT)
+/* cpg_osc_advance given the exact product omega dt_q28 (cpg_mul_wide), which
+ * oscillators at one omega share (cpg_gait) [rad 2^44]. */
+void cpg_osc_advance_q44(struct cpg_osc *osc, cpg_tstep ts, int64_t w_dt44);
+#endif
 
 /* cpg_dmp and cpg_pd forward declarations for the tick-path steps below (dmp.h, pd.h) */
 struct cpg_dmp;

@@ -87,10 +87,12 @@ cpg_status cpg_dmp_step_wdt(cpg_dmp *dmp, cpg_scalar omega, cpg_scalar w_dt, cpg
 {
     if (!cpg_bounded(f))
         return CPG_ERR_NUMERIC; /* a diverged forcing term */
-    const cpg_scalar ydot = cpg_mul(omega, cpg_add(dmp->z, f));
-    const cpg_scalar y = cpg_add(dmp->y, cpg_mul(w_dt, cpg_add(dmp->z, f)));
+    /* omega dt <= 1 for every accepted step: the products by it are cpg_mul_unit's */
+    const cpg_scalar zf = cpg_add(dmp->z, f);
+    const cpg_scalar ydot = cpg_mul(omega, zf);
+    const cpg_scalar y = cpg_add(dmp->y, cpg_mul_unit(zf, w_dt));
     const cpg_scalar rate = dmp_z_rate(dmp, dmp->y, dmp->z);
-    const cpg_scalar z = cpg_add(dmp->z, cpg_mul(w_dt, rate));
+    const cpg_scalar z = cpg_add(dmp->z, cpg_mul_unit(rate, w_dt));
     /* a state or rate beyond +-CPG_VALUE_MAX (in Q16.16: on the range limit,
      * where saturation would hide a diverging Euler step) diverged, like a
      * non-finite one: refused alike in both builds */

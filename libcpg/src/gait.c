@@ -193,8 +193,19 @@ cpg_status cpg_gait_step_ts(cpg_gait *gait, const bool *contact, cpg_tstep ts,
             contact[leg] ? CPG_S(0.0)
                          : cpg_min(cpg_add(gait->air_time[leg], ts.dt), gait->def.min_swing_s);
     }
+#if defined(CPG_FIXED_POINT)
+    /* the oscillators share omega_hat: one exact product omega dt for all */
+    int64_t w_dt44 = cpg_mul_wide(gait->osc[0].omega, ts.dt_q28);
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+    {
+        if (j > 0 && gait->osc[j].omega != gait->osc[j - 1].omega)
+            w_dt44 = cpg_mul_wide(gait->osc[j].omega, ts.dt_q28);
+        cpg_osc_advance_q44(&gait->osc[j], ts, w_dt44); /* ts validated above */
+    }
+#else
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
         cpg_osc_advance(&gait->osc[j], ts); /* ts validated above */
+#endif
 #if defined(CPG_FIXED_POINT)
     gait->t_since_strike = cpg_tstep_accumulate(gait->t_since_strike, &gait->strike_sub, ts);
     gait->time = cpg_tstep_accumulate(gait->time, &gait->time_sub, ts);

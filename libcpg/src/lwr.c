@@ -327,6 +327,18 @@ static cpg_scalar lwr_f(cpg_scalar a0, cpg_scalar a1, cpg_scalar inv_den, cpg_sc
     return cpg_mul(r, cpg_mul(num, inv_den));
 }
 
+#if defined(CPG_FIXED_POINT)
+/* lwr_f for sums of a window bounded as in lwr_window_sums (|a0|, |a1| <
+ * 2^14): the same value without the range tests. */
+static cpg_scalar lwr_f_unchecked(cpg_scalar a0, cpg_scalar a1, cpg_scalar inv_den,
+                                  cpg_scalar cphi, cpg_scalar sphi, cpg_scalar r)
+{
+    const cpg_scalar num =
+        cpg_add_unchecked(cpg_mul_unit_unchecked(a0, cphi), cpg_mul_unit_unchecked(a1, sphi));
+    return cpg_mul(r, cpg_mul(num, inv_den));
+}
+#endif
+
 static cpg_scalar lwr_inv_den(cpg_scalar den)
 {
     return den > CPG_S(1e-4) ? cpg_recip(den) : CPG_S(0.0);
@@ -351,6 +363,46 @@ cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar p
     return CPG_OK;
 }
 
+/* The window sums of eq (6) for both regressors of a pair at kernels k..k+n_win-1:
+ * s = {sum psi w0, sum psi w1} of a, then of b, then sum psi. Unchecked (Q16.16
+ * without saturation tests; the same values): |cos c cos phi + sin c sin phi|
+ * <= 1 and |h (cd - 1)| <= 2.0001 CPG_LWR_H_MAX always, and with n_win <= CPG_LWR_MAX_WINDOW kernels of psi <= 1 and
+ * weights within +-CPG_LWR_WEIGHT_MAX every sum stays below 41 * 256 (plus
+ * one LSB per term), far inside the range. */
+static inline void lwr_window_sums(const cpg_lwr *a, const cpg_lwr *b, int k, int n_win,
+                                   cpg_scalar cphi, cpg_scalar sphi, bool unchecked,
+                                   cpg_scalar s[5])
+{
+    const int n = a->n_basis;
+    const cpg_scalar h = a->def.h;
+    for (int i = 0; i < n_win; ++i)
+    {
+        /* the tick's von Mises kernel from the tables, lwr_psi's expression */
+        const cpg_scalar cd = cpg_add_unchecked(cpg_mul_unit_unchecked(a->cos_c[k], cphi),
+                                                cpg_mul_unit_unchecked(a->sin_c[k], sphi));
+        /* |h (cd - 1)| <= 1e4 * 2.0001: in range for every accepted width */
+        const cpg_scalar psi = cpg_exp(cpg_mul_unchecked(h, cpg_add_unchecked(cd, CPG_S(-1.0))));
+        const cpg_scalar *wa = a->w + 2 * k, *wb = b->w + 2 * k;
+        if (unchecked)
+        {
+            s[0] = cpg_add_unchecked(s[0], cpg_mul_frac_unchecked(wa[0], psi));
+            s[1] = cpg_add_unchecked(s[1], cpg_mul_frac_unchecked(wa[1], psi));
+            s[2] = cpg_add_unchecked(s[2], cpg_mul_frac_unchecked(wb[0], psi));
+            s[3] = cpg_add_unchecked(s[3], cpg_mul_frac_unchecked(wb[1], psi));
+        }
+        else
+        {
+            s[0] = cpg_add(s[0], cpg_mul_unit(wa[0], psi));
+            s[1] = cpg_add(s[1], cpg_mul_unit(wa[1], psi));
+            s[2] = cpg_add(s[2], cpg_mul_unit(wb[0], psi));
+            s[3] = cpg_add(s[3], cpg_mul_unit(wb[1], psi));
+        }
+        s[4] = cpg_add_unchecked(s[4], psi);
+        if (++k == n)
+            k = 0;
+    }
+}
+
 void cpg_lwr_pair_eval(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar phi, cpg_scalar ra,
                        cpg_scalar rb, cpg_scalar f[2])
 {
@@ -359,32 +411,39 @@ void cpg_lwr_pair_eval(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar phi, cpg_s
     cpg_sincos(phi_w, &sn, &cs);
     const cpg_scalar cphi = cs, sphi = sn; /* in registers through the loop */
     const int n_win = 2 * a->n_half + 1;
-    const int n = a->n_basis;
     int k = lwr_window_start(a, phi_w);
-    cpg_scalar a0 = CPG_S(0.0), a1 = CPG_S(0.0), b0 = CPG_S(0.0), b1 = CPG_S(0.0);
-    cpg_scalar den = CPG_S(0.0); /* every sum in cpg_lwr_predict's order */
-    /* the tick's case, von Mises from the tables, without lwr_psi's per-kernel
-     * dispatch (the same expression, so the same bits) */
-    const bool tables = a->def.kernel == CPG_KERNEL_VON_MISES && a->cos_c != NULL;
-    const cpg_scalar h = a->def.h;
-    for (int i = 0; i < n_win; ++i)
+    cpg_scalar s[5] = {CPG_S(0.0), CPG_S(0.0), CPG_S(0.0), CPG_S(0.0), CPG_S(0.0)};
+    if (a->def.kernel == CPG_KERNEL_VON_MISES && a->cos_c != NULL)
     {
-        const cpg_scalar psi =
-            tables ? cpg_exp(cpg_mul(h, cpg_sub(cpg_add(cpg_mul_unit(a->cos_c[k], cphi),
-                                                        cpg_mul_unit(a->sin_c[k], sphi)),
-                                                CPG_S(1.0))))
-                   : lwr_psi(a, k, phi_w, cphi, sphi);
-        a0 = cpg_add(a0, cpg_mul_unit(a->w[2 * k], psi));
-        a1 = cpg_add(a1, cpg_mul_unit(a->w[2 * k + 1], psi));
-        b0 = cpg_add(b0, cpg_mul_unit(b->w[2 * k], psi));
-        b1 = cpg_add(b1, cpg_mul_unit(b->w[2 * k + 1], psi));
-        den = cpg_add(den, psi);
-        if (++k == n)
-            k = 0;
+#if defined(CPG_FIXED_POINT)
+        if (n_win <= CPG_LWR_MAX_WINDOW) /* the sums' bound (lwr_window_sums) */
+        {
+            lwr_window_sums(a, b, k, n_win, cphi, sphi, true, s);
+            const cpg_scalar inv = lwr_inv_den(s[4]);
+            f[0] = lwr_f_unchecked(s[0], s[1], inv, cphi, sphi, ra);
+            f[1] = lwr_f_unchecked(s[2], s[3], inv, cphi, sphi, rb);
+            return;
+        }
+#endif
+        lwr_window_sums(a, b, k, n_win, cphi, sphi, false, s);
     }
-    const cpg_scalar inv_den = lwr_inv_den(den);
-    f[0] = lwr_f(a0, a1, inv_den, cphi, sphi, ra);
-    f[1] = lwr_f(b0, b1, inv_den, cphi, sphi, rb);
+    else
+    {
+        for (int i = 0; i < n_win; ++i) /* every sum in the same order */
+        {
+            const cpg_scalar psi = lwr_psi(a, k, phi_w, cphi, sphi);
+            s[0] = cpg_add(s[0], cpg_mul_unit(a->w[2 * k], psi));
+            s[1] = cpg_add(s[1], cpg_mul_unit(a->w[2 * k + 1], psi));
+            s[2] = cpg_add(s[2], cpg_mul_unit(b->w[2 * k], psi));
+            s[3] = cpg_add(s[3], cpg_mul_unit(b->w[2 * k + 1], psi));
+            s[4] = cpg_add(s[4], psi);
+            if (++k == a->n_basis)
+                k = 0;
+        }
+    }
+    const cpg_scalar inv_den = lwr_inv_den(s[4]);
+    f[0] = lwr_f(s[0], s[1], inv_den, cphi, sphi, ra);
+    f[1] = lwr_f(s[2], s[3], inv_den, cphi, sphi, rb);
 }
 
 cpg_status cpg_lwr_predict(const cpg_lwr *lwr, cpg_scalar phi, cpg_scalar r, cpg_scalar *f)
@@ -464,9 +523,10 @@ static void lwr_rls_kernel(cpg_lwr *lwr, int k, cpg_scalar psi, cpg_scalar x0, c
         q[1] = cpg_div(q[1], lambda);
         q[2] = cpg_div(q[2], lambda);
     }
-    /* a weight beyond +-CPG_VALUE_MAX (a Q16.16 rail) or a P that left its
-     * format: the update is skipped, alike in both builds */
-    if (!cpg_bounded(n0) || !cpg_bounded(n1) || !cpg_isfinite(q[0]) || !cpg_isfinite(q[1]) ||
+    /* a weight beyond +-CPG_LWR_WEIGHT_MAX (the window sums' bound) or a P
+     * that left its format: the update is skipped, alike in both builds (a NaN
+     * fails the compare) */
+    if (!(cpg_abs(n0) <= CPG_LWR_WEIGHT_MAX) || !(cpg_abs(n1) <= CPG_LWR_WEIGHT_MAX) || !cpg_isfinite(q[0]) || !cpg_isfinite(q[1]) ||
         !cpg_isfinite(q[2]) || cpg_is_saturated(q[0]) || cpg_is_saturated(q[2]))
     {
 #if defined(CPG_FIXED_POINT)
@@ -689,13 +749,25 @@ cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scal
         a[1] = i01;
         a[2] = i11;
         lwr_bound_p(a, lwr_p_of(lwr->def.p0)); /* the invariant RLS keeps, from the start */
-        b[0] = w0;
-        b[1] = w1;
+        /* the accepted weight range (lwr.h), alike in both builds */
+        if (!(cpg_abs(w0) <= CPG_LWR_WEIGHT_MAX) || !(cpg_abs(w1) <= CPG_LWR_WEIGHT_MAX))
+            ++sat;
+        b[0] = cpg_clamp(w0, cpg_neg(CPG_LWR_WEIGHT_MAX), CPG_LWR_WEIGHT_MAX);
+        b[1] = cpg_clamp(w1, cpg_neg(CPG_LWR_WEIGHT_MAX), CPG_LWR_WEIGHT_MAX);
     }
     lwr->n_updates = 0;
     lwr->n_skipped = 0;
     lwr->n_saturated += sat;
     return CPG_OK;
+}
+
+cpg_status cpg_lwr_check_weights(const cpg_scalar *w, int n)
+{
+    cpg_status s = CPG_OK;
+    for (int i = 0; i < n; ++i)
+        s = cpg_status_worst(s, cpg_check_range(w[i], cpg_neg(CPG_LWR_WEIGHT_MAX),
+                                                CPG_LWR_WEIGHT_MAX));
+    return s;
 }
 
 cpg_status cpg_lwr_set_weights(cpg_lwr *lwr, const cpg_scalar *w, size_t n)
@@ -704,7 +776,7 @@ cpg_status cpg_lwr_set_weights(cpg_lwr *lwr, const cpg_scalar *w, size_t n)
     const size_t len = 2u * (size_t)lwr->n_basis;
     if (n < len)
         return CPG_ERR_STORAGE;
-    const cpg_status s = cpg_check_values(w, (int)len);
+    const cpg_status s = cpg_lwr_check_weights(w, (int)len);
     if (s != CPG_OK)
         return s;
     memcpy(lwr->w, w, sizeof(cpg_scalar) * len);

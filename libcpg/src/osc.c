@@ -64,7 +64,16 @@ cpg_status cpg_osc_step_ts(cpg_osc *osc, cpg_tstep ts)
     return CPG_OK;
 }
 
+#if defined(CPG_FIXED_POINT)
 void cpg_osc_advance(cpg_osc *osc, cpg_tstep ts)
+{
+    cpg_osc_advance_q44(osc, ts, cpg_mul_wide(osc->omega, ts.dt_q28));
+}
+
+void cpg_osc_advance_q44(cpg_osc *osc, cpg_tstep ts, int64_t w_dt44)
+#else
+void cpg_osc_advance(cpg_osc *osc, cpg_tstep ts)
+#endif
 {
     /* tau r_dot = -mu (r - r0)  ->  r_dot = -omega mu (r - r0); an Euler factor
      * above 1 would overshoot r0 (and make r negative), so it is capped at the
@@ -78,9 +87,9 @@ void cpg_osc_advance(cpg_osc *osc, cpg_tstep ts)
     }
 #if defined(CPG_FIXED_POINT)
     /* exact omega dt in Q44; the part below one LSB is carried to the next step */
-    const int64_t w_dt44 = cpg_mul_wide(osc->omega, ts.dt_q28) + (int64_t)osc->phi_sub;
-    osc->phi_sub = (uint32_t)(w_dt44 & 0xFFFFFFF);
-    osc->phi = cpg_wrap_2pi(cpg_add(osc->phi, cpg_sat64(w_dt44 >> 28)));
+    const int64_t sum = w_dt44 + (int64_t)osc->phi_sub;
+    osc->phi_sub = (uint32_t)(sum & 0xFFFFFFF);
+    osc->phi = cpg_wrap_2pi(cpg_add(osc->phi, cpg_sat64(sum >> 28)));
 #else
     osc->phi = cpg_wrap_2pi(cpg_add(osc->phi, cpg_mul(osc->omega, ts.dt)));
 #endif

@@ -305,6 +305,29 @@ static uint32_t fixed_divlu(uint32_t u1, uint32_t u0, uint32_t v)
     return q1 * b + q0;
 }
 
+cpg_scalar cpg_fixed_mul_general(cpg_scalar a, cpg_scalar b)
+{
+    /* On magnitudes, all in 32 bits: |a b| = Ah Bh 2^32 + (Ah Bl + Al Bh) 2^16 +
+     * Al Bl; the rounding constant 2^15 (2^15 - 1 for a negative product)
+     * reproduces floor((a b + 2^15) / 2^16) exactly. */
+    const bool neg = (a < 0) != (b < 0);
+    const uint32_t ua = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+    const uint32_t ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
+    const uint32_t ah = ua >> 16, al = ua & 0xFFFFu, bh = ub >> 16, bl = ub & 0xFFFFu;
+    const uint32_t hh = ah * bh;
+    if (hh >= 0x8000u)
+        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
+    /* The sum is floor((|a b| + h) / 2^16) with h <= 2^30 and never wraps 32
+     * bits: with ah, bh >= 1, ah + bh <= hh + 1 <= 2^15, so |a b| <= hh 2^32 +
+     * (ah + bh)(2^16 - 1) 2^16 + (2^16 - 1)^2 <= 2^48 - 2^31 (with ah or bh = 0,
+     * |a b| < 2^31 2^16); each partial product is below 2^31. */
+    const uint32_t r =
+        (hh << 16) + ((al * bl + (neg ? 0x7FFFu : 0x8000u)) >> 16) + ah * bl + al * bh;
+    if (r > 0x7FFFFFFFu)
+        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
+    return neg ? -(cpg_scalar)r : (cpg_scalar)r;
+}
+
 cpg_scalar cpg_fixed_div64(int64_t n, uint32_t d)
 {
     const bool neg = n < 0;

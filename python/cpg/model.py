@@ -28,6 +28,8 @@ CONTROLLER_JOINTS = {"left_hip": "hip", "right_hip": "hip",
 #: Largest magnitude a value exported to a C header may have: Q16.16 holds +-32768
 #: (minus one LSB); one acceptance for both builds [unit of the value].
 Q16_MAX = 32767.0
+#: Largest |weight| libcpg accepts (CPG_LWR_WEIGHT_MAX in lwr.h), both builds [rad].
+WEIGHT_MAX = 256.0
 _SCALAR_KEYS = ("period_s", "omega_demo", "alpha_z", "beta_z", "h")
 _KEYS = ("source", "learner", "kernel", "n_basis") + _SCALAR_KEYS
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_.-]*")
@@ -405,7 +407,8 @@ class Model:
     # ---- C header -----------------------------------------------------------
     def check_exportable(self) -> None:
         """ValueError naming the first value a C header cannot carry in both builds:
-        |x| beyond the Q16.16 range (+-32768, also far inside float's 3.4e38)."""
+        |x| beyond the Q16.16 range (+-32768, also far inside float's 3.4e38), or a weight
+        beyond +-WEIGHT_MAX."""
         vals = [("h", self.h), ("alpha_z", self.alpha_z), ("beta_z", self.beta_z),
                 ("period_s", self.period_s), ("omega_demo", self.omega_demo)]
         for j in JOINTS:
@@ -415,6 +418,12 @@ class Model:
             if not abs(v) <= Q16_MAX:
                 raise ValueError(f"{name} = {v!r} is outside the Q16.16 range +-32768 that both "
                                  "builds accept: this model cannot be exported")
+        for j in JOINTS:
+            for i, x in enumerate(self.weights[j]):
+                if not abs(float(x)) <= WEIGHT_MAX:
+                    raise ValueError(f"weight {j}[{i}] = {float(x)!r} rad is outside "
+                                     f"+-{WEIGHT_MAX:g} rad (CPG_LWR_WEIGHT_MAX), which libcpg "
+                                     "accepts: this model cannot be exported")
 
     def c_header(self, prefix: str = "cpg_model") -> str:
         """A C99 header defining the model for the firmware.

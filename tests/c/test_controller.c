@@ -515,23 +515,25 @@ static int test_controller_bad_defs(void)
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, -1, w_fit[0], 2 * NB), CPG_ERR_ARG);
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_fit[1], 2 * NB - 1),
                          CPG_ERR_STORAGE);
-    /* weights beyond +-CPG_VALUE_MAX are refused; finite weights in range whose
-     * forcing term overflows make the limit-cycle pre-run fail; neither the
-     * weights nor the stored cycle change (both builds) */
+    /* weights beyond +-CPG_LWR_WEIGHT_MAX (256 rad, lwr.h) are refused, the
+     * largest accepted ones taken; neither the weights nor the stored cycle
+     * change on a refusal (both builds) */
     static cpg_scalar w_huge[2 * NB], w_big[2 * NB];
     for (int i = 0; i < 2 * NB; ++i)
     {
-        w_huge[i] = S(40000.0);
-        w_big[i] = S(30000.0);
+        w_huge[i] = S(256.01);
+        w_big[i] = CPG_LWR_WEIGHT_MAX;
     }
     ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_huge, 2 * NB),
                          CPG_ERR_ARG);
-    /* at r0 = 1 the forcing term of 30000 cos + 30000 sin reaches 42426 */
-    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_big, 2 * NB),
-                         CPG_ERR_NUMERIC);
-    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, w_big, 2 * NB),
-                         CPG_ERR_NUMERIC);
-    /* and init with them (at r0 = 100 the forcing term leaves the range) fails
+    for (int i = 1; i < 2 * NB; ++i)
+        w_huge[i] = w_big[i];
+    w_huge[0] = cpg_neg(S(256.01)); /* one weight beyond, on the other side */
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_HIP, w_huge, 2 * NB),
+                         CPG_ERR_ARG);
+    CPG_ENSURE_OK(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_big, 2 * NB));
+    /* and init with the largest weights at r0 = 100 (a forcing term of
+     * 100 * 256 sqrt 2 = 36204 leaves the range) fails
      * without touching the controller struct */
     bad = d;
     bad.gait.r0 = S(100.0);
@@ -921,7 +923,7 @@ static int test_controller_failed_init_changes_nothing(void)
     for (int i = 0; i < 2 * NB; ++i)
     {
         w_huge[i] = S(3e38); /* saturates to the rail in Q16.16: out of range there too */
-        w_big[i] = S(30000.0);
+        w_big[i] = CPG_LWR_WEIGHT_MAX;
     }
     const cpg_controller_def d = walk_def(true); /* learning on: P_k in storage too */
     cpg_controller ctl, twin, copy;

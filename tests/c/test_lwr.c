@@ -534,6 +534,44 @@ static int test_lwr_bad_inputs(void)
     for (int i = 0; i < 2 * NB; ++i)
         w[i] = S(0.1 * i);
     ENSURE_LWR_UNCHANGED(cpg_lwr_set_weights(&lwr, w, 2 * NB - 1), CPG_ERR_STORAGE);
+    /* weights within +-CPG_LWR_WEIGHT_MAX (256 rad) only, both builds: one
+     * beyond is refused, the largest accepted */
+    w[3] = S(256.01);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_set_weights(&lwr, w, 2 * NB), CPG_ERR_ARG);
+    w[3] = S(-256.01);
+    ENSURE_LWR_UNCHANGED(cpg_lwr_set_weights(&lwr, w, 2 * NB), CPG_ERR_ARG);
+    w[3] = cpg_neg(CPG_LWR_WEIGHT_MAX);
+    {
+        cpg_lwr lw = lwr;
+        static cpg_scalar st[CPG_LWR_STORAGE_LEN(NB, true)];
+        cpg_lwr_def dl = cpg_lwr_default_def();
+        dl.n_basis = NB;
+        dl.learn = true;
+        CPG_ENSURE_OK(cpg_lwr_init(&lw, &dl, st, sizeof st / sizeof st[0]));
+        CPG_ENSURE_OK(cpg_lwr_set_weights(&lw, w, 2 * NB));
+        /* a batch solution beyond the range (targets of 1000 rad) is clamped
+         * to it and counted */
+        static cpg_scalar ph[400], rr[400], tt[400];
+        for (int i = 0; i < 400; ++i)
+        {
+            ph[i] = S(0.0157 * i);
+            rr[i] = S(1.0);
+            tt[i] = S(1000.0);
+        }
+        CPG_ENSURE_OK(cpg_lwr_fit_batch(&lw, ph, rr, tt, 400));
+        CPG_ENSURE(lw.n_saturated > 0);
+        cpg_scalar wmax = S(0.0);
+        for (int i = 0; i < 2 * NB; ++i)
+            wmax = cpg_max(wmax, cpg_abs(lw.w[i]));
+        CPG_ENSURE(wmax == CPG_LWR_WEIGHT_MAX);
+        /* RLS never leaves the range either: updates that would are skipped */
+        const uint32_t skipped = lw.n_skipped;
+        for (int i = 0; i < 400; ++i)
+            CPG_ENSURE_OK(cpg_lwr_update(&lw, ph[i], rr[i], S(30000.0)));
+        CPG_ENSURE(lw.n_skipped > skipped);
+        for (int i = 0; i < 2 * NB; ++i)
+            CPG_ENSURE(cpg_abs(lw.w[i]) <= CPG_LWR_WEIGHT_MAX);
+    }
     cpg_scalar w_before[2 * NB];
     memcpy(w_before, w, sizeof w);
     CPG_ENSURE_STATUS(cpg_lwr_get_weights(&lwr, w, 2 * NB - 1), CPG_ERR_STORAGE);

@@ -295,12 +295,36 @@ static int test_scalar_fixed_fast_paths(void)
             u = edges[i / 13] % 65537;
         }
         CPG_ENSURE(cpg_mul_unit(a, u) == cpg_mul(a, u));
+        /* the unchecked forms inside their documented domains (lwr.c's window) */
+        if (a > -0x7FFF0000 && a < 0x7FFF0000)
+        {
+            CPG_ENSURE(cpg_mul_unit_unchecked(a, u) == mul_ref(a, u, 16));
+            if (u >= 0)
+                CPG_ENSURE(cpg_mul_frac_unchecked(a, u) == mul_ref(a, u, 16));
+        }
+        const cpg_scalar x = (cpg_scalar)((int32_t)(r * 2654435761u) >> 14); /* |x| < 2^18 */
+        if (mul_ref(a, x, 16) < CPG_SCALAR_MAX && mul_ref(a, x, 16) > CPG_SCALAR_MIN)
+            CPG_ENSURE(cpg_mul_unchecked(a, x) == mul_ref(a, x, 16));
+        CPG_ENSURE(cpg_add_unchecked(a >> 1, x) == sat_ref((int64_t)(a >> 1) + x));
         r = r * 1664525u + 1013904223u;
         const cpg_scalar d = i < 13 ? edges[i] : (int32_t)r >> (int)(r & 31u);
         CPG_ENSURE(cpg_recip(d) == cpg_div(S(1.0), d));
     }
     for (cpg_scalar d = -70000; d <= 70000; ++d)
         CPG_ENSURE(cpg_recip(d) == cpg_div(S(1.0), d));
+    /* cpg_mul on the Cortex-M0 takes four 32-bit products for |a|, |b| < 128:
+     * the 64-bit reference across that edge, both signs, every pairing */
+    static const cpg_scalar m_edge[] = {0x7FFFFF, 0x800000, 0x7FFF00, 0x800001, 0x10000,
+                                        0xFFFF,   0x1,      0x12345,  0x7FFFFF00};
+    const int n_edge = (int)(sizeof m_edge / sizeof m_edge[0]);
+    for (int i = 0; i < 2 * n_edge; ++i)
+        for (int j = 0; j < 2 * n_edge; ++j)
+        {
+            const cpg_scalar a = i < n_edge ? m_edge[i] : -m_edge[i - n_edge];
+            const cpg_scalar b = j < n_edge ? m_edge[j] : -m_edge[j - n_edge];
+            CPG_ENSURE(cpg_mul(a, b) == mul_ref(a, b, 16));
+            CPG_ENSURE(cpg_mul(a - 1, b + 1) == mul_ref(a - 1, b + 1, 16));
+        }
     return 0;
 }
 #endif

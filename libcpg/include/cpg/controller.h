@@ -60,7 +60,7 @@
 /// | parameter        | default          | range (both builds) | unit  |
 /// |------------------|------------------|---------------------|-------|
 /// | lwr              | cpg_lwr_default_def(), learn off | lwr.h | - |
-/// | weights          | NULL (zero)      | +-CPG_VALUE_MAX     | rad   |
+/// | weights          | NULL (zero)      | +-CPG_LWR_WEIGHT_MAX | rad  |
 /// | dmp (y_m hip, knee) | 0, 0.35       | dmp.h               | rad   |
 /// | r0               | 0.7              | gait.h              | -     |
 /// | sign (hip, knee) | -1, +1           | +1 or -1            | -     |

@@ -26,9 +26,10 @@
 /// | lambda    | 1       | [0.5, 1]            | -    |
 /// | p0        | 1e4 (fixed point: 100) | [1e-3, CPG_VALUE_MAX] (fixed point: [1e-3, 127]) | - |
 /// Samples: phase and target within +-CPG_VALUE_MAX [rad], amplitude r within
-/// +-CPG_LWR_R_MAX [-]; weights within +-CPG_VALUE_MAX [rad]. Outside: CPG_ERR_ARG
+/// +-CPG_LWR_R_MAX [-]; weights within +-CPG_LWR_WEIGHT_MAX [rad]. Outside: CPG_ERR_ARG
 /// (non-finite: CPG_ERR_NUMERIC). An RLS update whose weight would leave
-/// +-CPG_VALUE_MAX is skipped (n_skipped) in both builds. The one difference
+/// +-CPG_LWR_WEIGHT_MAX is skipped (n_skipped), and a batch weight beyond it is
+/// clamped to it (n_saturated), in both builds. The one difference
 /// of acceptance between the builds is p0 in (127, 32767] (P_k's format below).
 ///
 /// Fixed-point behavior: see src/scalar.c for the exp/cos error. P_k is kept
@@ -49,6 +50,11 @@
 #define CPG_LWR_H_MAX CPG_S(1e4)
 #define CPG_LWR_PSI_MIN_MIN CPG_S(1e-4)
 #define CPG_LWR_R_MAX CPG_S(100.0)
+/// Largest |weight| a regressor accepts, in both builds [rad]. It bounds the sums
+/// of a kernel window (at most CPG_LWR_MAX_WINDOW kernels of psi <= 1: below
+/// 2^14) far inside the Q16.16 range, so the tick sums them without saturation
+/// tests; a learned forcing term of walking is a few rad.
+#define CPG_LWR_WEIGHT_MAX CPG_S(256.0)
 /// Caller storage for one regressor, in cpg_scalar elements: weights (2N),
 /// centre cos/sin (2N), and P_k (3N) when learning is enabled.
 #define CPG_LWR_STORAGE_LEN(n_basis, learn) ((size_t)(n_basis) * ((learn) ? 7u : 4u))
@@ -100,8 +106,8 @@ typedef struct cpg_lwr
     cpg_scalar *P;        ///< P_k = [[P[3k], P[3k+1]], [P[3k+1], P[3k+2]]] (3 N), or NULL [-].
     uint32_t n_updates;   ///< Kernel updates performed by RLS [-].
     uint32_t n_skipped;   ///< Kernel updates skipped (psi < psi_min, or bad numerics) [-].
-    uint32_t n_saturated; ///< Fixed point: updates skipped and batch kernels clamped at the range
-                          ///< (always 0 in float) [-].
+    uint32_t n_saturated; ///< Batch weights clamped at +-CPG_LWR_WEIGHT_MAX; fixed point also
+                          ///< updates skipped and batch kernels at the range [-].
     cpg_lwr_kept def;     ///< What init keeps of the def.
 } cpg_lwr;
 
@@ -195,7 +201,7 @@ CPG_API cpg_status cpg_lwr_update_run(cpg_lwr *lwr, const cpg_scalar *phi, const
 ///         (learn off), CPG_ERR_NUMERIC (non-finite sample); on error lwr is unchanged.
 CPG_API cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scalar *r,
                                      const cpg_scalar *target, size_t n);
-/// Copy 2N weights in, each within +-CPG_VALUE_MAX [rad].
+/// Copy 2N weights in, each within +-CPG_LWR_WEIGHT_MAX [rad].
 /// @return CPG_OK, CPG_ERR_ARG (NULL, out of range), CPG_ERR_STORAGE (n < 2N), CPG_ERR_NUMERIC.
 CPG_API cpg_status cpg_lwr_set_weights(cpg_lwr *lwr, const cpg_scalar *w, size_t n);
 /// Copy 2N weights out. @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE (n < 2N).

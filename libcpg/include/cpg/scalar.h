@@ -154,28 +154,31 @@ static inline cpg_scalar cpg_mul_shift(cpg_scalar a, cpg_scalar b, int shift)
     const int64_t p = cpg_mul_wide(a, b);
     return cpg_sat64((p + ((int64_t)1 << (shift - 1))) >> shift);
 }
+#if defined(CPG_SCALAR_SPLIT_MULDIV)
+/// Fixed only, Cortex-M0: cpg_mul for any operands, out of line (src/scalar.c) [raw].
+CPG_API cpg_scalar cpg_fixed_mul_general(cpg_scalar a, cpg_scalar b);
+#endif
+/// Fixed only: a * b when the exact result is known to be within the range
+/// (|a b| < 32767): cpg_mul's value from four 32-bit products, unchecked.
+static inline cpg_scalar cpg_mul_unchecked(cpg_scalar a, cpg_scalar b)
+{
+    /* a = ah 2^16 + al, al in [0, 65535]: floor((a b + 2^15) / 2^16) =
+     * ah bh 2^16 + ah bl + al bh + floor((al bl + 2^15) / 2^16) exactly; each
+     * product fits 32 bits and the sum, taken mod 2^32, is the result in range */
+    const int32_t ah = a >> 16, bh = b >> 16;
+    const uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    return (cpg_scalar)(((uint32_t)(ah * bh) << 16) + (uint32_t)(ah * (int32_t)bl) +
+                        (uint32_t)((int32_t)al * bh) + ((al * bl + 0x8000u) >> 16));
+}
 static inline cpg_scalar cpg_mul(cpg_scalar a, cpg_scalar b)
 {
 #if defined(CPG_SCALAR_SPLIT_MULDIV)
-    /* On magnitudes, all in 32 bits: |a b| = Ah Bh 2^32 + (Ah Bl + Al Bh) 2^16 +
-     * Al Bl; the rounding constant 2^15 (2^15 - 1 for a negative product)
-     * reproduces floor((a b + 2^15) / 2^16) exactly. */
-    const bool neg = (a < 0) != (b < 0);
-    const uint32_t ua = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
-    const uint32_t ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
-    const uint32_t ah = ua >> 16, al = ua & 0xFFFFu, bh = ub >> 16, bl = ub & 0xFFFFu;
-    const uint32_t hh = ah * bh;
-    if (hh >= 0x8000u)
-        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
-    /* The sum is floor((|a b| + h) / 2^16) with h <= 2^30 and never wraps 32
-     * bits: with ah, bh >= 1, ah + bh <= hh + 1 <= 2^15, so |a b| <= hh 2^32 +
-     * (ah + bh)(2^16 - 1) 2^16 + (2^16 - 1)^2 <= 2^48 - 2^31 (with ah or bh = 0,
-     * |a b| < 2^31 2^16); each partial product is below 2^31. */
-    const uint32_t r =
-        (hh << 16) + ((al * bl + (neg ? 0x7FFFu : 0x8000u)) >> 16) + ah * bl + al * bh;
-    if (r > 0x7FFFFFFFu)
-        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
-    return neg ? -(cpg_scalar)r : (cpg_scalar)r;
+    /* |a|, |b| < 128 (most products of the walking controller): |a b| < 2^14,
+     * in range, so cpg_mul_unchecked's four products in place of the general
+     * routine's sign handling and saturation tests */
+    if ((uint32_t)a + 0x800000u < 0x1000000u && (uint32_t)b + 0x800000u < 0x1000000u)
+        return cpg_mul_unchecked(a, b);
+    return cpg_fixed_mul_general(a, b);
 #else
     return cpg_mul_shift(a, b, CPG_FRAC_BITS);
 #endif
@@ -230,13 +233,17 @@ static inline cpg_scalar cpg_recip(cpg_scalar d)
         ++q;
     return q > 0x7FFFFFFFu ? CPG_SCALAR_MAX : (cpg_scalar)q; /* q <= 2^31 */
 }
-/// a * u for |u| <= 1 (a kernel activation, a cosine): the value of
-/// cpg_mul(a, u), bit for bit, from two 32-bit products when |a| < 32767
-/// (Cortex-M0: a third of the general multiply); any other input takes cpg_mul.
-static inline cpg_scalar cpg_mul_unit(cpg_scalar a, cpg_scalar u)
+/* The unchecked forms below are for sums and products whose range the
+ * caller proves (a kernel window with bounded weights, cpg_lwr): the value of
+ * the checked operation, without its saturation test. */
+/// a + b for an exact sum known to be within +-CPG_SCALAR_MAX: cpg_add's value, unchecked.
+static inline cpg_scalar cpg_add_unchecked(cpg_scalar a, cpg_scalar b)
 {
-    if (u < -CPG_ONE_RAW || u > CPG_ONE_RAW || a < -0x7FFF0000 || a > 0x7FFEFFFF)
-        return cpg_mul(a, u);
+    return (cpg_scalar)((uint32_t)a + (uint32_t)b); /* no wrap: the caller's range */
+}
+/// a * u for |u| <= 1 and |a| < 32767, known to the caller: cpg_mul_unit's value, unchecked.
+static inline cpg_scalar cpg_mul_unit_unchecked(cpg_scalar a, cpg_scalar u)
+{
     /* a = ah 2^16 + al, al in [0, 65535]: floor((a u + 2^15) / 2^16) =
      * ah u + floor((al u + 2^15) / 2^16), the second term on magnitudes */
     const int32_t ah = a >> 16;
@@ -244,6 +251,20 @@ static inline cpg_scalar cpg_mul_unit(cpg_scalar a, cpg_scalar u)
     if (u >= 0)
         return ah * u + (int32_t)((al * (uint32_t)u + 32768u) >> 16);
     return ah * u - (int32_t)((al * (uint32_t)-u + 32767u) >> 16);
+}
+/// a * u for u in [0, 1] (a kernel activation) and |a| < 32767: cpg_mul_unit's value, unchecked.
+static inline cpg_scalar cpg_mul_frac_unchecked(cpg_scalar a, cpg_scalar u)
+{
+    return (a >> 16) * u + (int32_t)((((uint32_t)a & 0xFFFFu) * (uint32_t)u + 32768u) >> 16);
+}
+/// a * u for |u| <= 1 (a kernel activation, a cosine): the value of
+/// cpg_mul(a, u), bit for bit, from two 32-bit products when |a| < 32767
+/// (Cortex-M0: a third of the general multiply); any other input takes cpg_mul.
+static inline cpg_scalar cpg_mul_unit(cpg_scalar a, cpg_scalar u)
+{
+    if (u < -CPG_ONE_RAW || u > CPG_ONE_RAW || a < -0x7FFF0000 || a > 0x7FFEFFFF)
+        return cpg_mul(a, u);
+    return cpg_mul_unit_unchecked(a, u);
 }
 /// Nearest Q16.16 value of x, saturated; NaN gives 0. Integer-only (reads the
 /// IEEE-754 bits), so the fixed build needs no soft-float routines.
@@ -346,6 +367,22 @@ static inline cpg_scalar cpg_recip(cpg_scalar d)
 }
 /// a * u for |u| <= 1 (the fixed build has a fast path) [a].
 static inline cpg_scalar cpg_mul_unit(cpg_scalar a, cpg_scalar u)
+{
+    return a * u;
+}
+static inline cpg_scalar cpg_add_unchecked(cpg_scalar a, cpg_scalar b)
+{
+    return a + b;
+}
+static inline cpg_scalar cpg_mul_unchecked(cpg_scalar a, cpg_scalar b)
+{
+    return a * b;
+}
+static inline cpg_scalar cpg_mul_unit_unchecked(cpg_scalar a, cpg_scalar u)
+{
+    return a * u;
+}
+static inline cpg_scalar cpg_mul_frac_unchecked(cpg_scalar a, cpg_scalar u)
 {
     return a * u;
 }
