@@ -413,7 +413,6 @@ class Model:
                 ("period_s", self.period_s), ("omega_demo", self.omega_demo)]
         for j in JOINTS:
             vals.append((f"y_m {j}", self.y_m[j]))
-            vals += [(f"weight {j}[{i}]", float(x)) for i, x in enumerate(self.weights[j])]
         for name, v in vals:
             if not abs(v) <= Q16_MAX:
                 raise ValueError(f"{name} = {v!r} is outside the Q16.16 range +-32768 that both "

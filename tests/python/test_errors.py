@@ -158,6 +158,9 @@ def test_controller_bad_n_basis_and_weights_are_value_errors():
         cpg.Controller(n_basis=2.5)
     with pytest.raises(ValueError, match="weights"):
         cpg.Controller(np.full(50, 4e4), np.zeros(50))  # beyond the Q16.16 range, both builds
+    with pytest.raises(ValueError, match="weights"):
+        cpg.Controller(np.full(50, 256.01), np.zeros(50))  # beyond CPG_LWR_WEIGHT_MAX
+    cpg.Controller(np.full(50, 1.0), np.zeros(50))  # within it
 
 
 reals = st.floats(allow_nan=True, allow_infinity=True, width=64)

@@ -310,7 +310,7 @@ def test_cli_export_header_refusals(tmp_path, cycle_path):
     big = tmp_path / "big.cpgmodel"
     big.write_text(reseal("\n".join(text)))
     r = _cli("export-header", str(big), "-o", str(tmp_path / "y.h"))
-    assert r.returncode == 2 and "outside the Q16.16 range" in r.stderr
+    assert r.returncode == 2 and "outside +-256 rad (CPG_LWR_WEIGHT_MAX)" in r.stderr
 
 
 @float_only

@@ -159,14 +159,16 @@ def test_random_corruption_is_rejected_or_harmless(pos, byte):
     m.validate()  # a corruption that still parses must give a valid model
 
 
-@pytest.mark.parametrize("where,value", [("hip", 4e4), ("knee", 1e30), ("knee", 1e39)])
-def test_export_refuses_values_outside_q16(where, value):
-    """A weight Q16.16 would saturate (or float turn inf) is refused."""
+@pytest.mark.parametrize("where,value", [("hip", 256.01), ("hip", -4e4), ("knee", 1e30),
+                                         ("knee", 1e39)])
+def test_export_refuses_weights_beyond_the_library_range(where, value):
+    """A weight libcpg refuses (beyond CPG_LWR_WEIGHT_MAX = 256 rad, lwr.h), or one
+    Q16.16 would saturate or float turn inf, is refused."""
     m = _model()
     m.weights[where][3] = value
-    with pytest.raises(ValueError, match=rf"weight {where}\[3\] = .* outside the Q16.16 range"):
+    with pytest.raises(ValueError, match=rf"weight {where}\[3\] = .* outside \+-256 rad"):
         m.c_header()
-    m.weights[where][3] = -32767.0  # the edge is exported
+    m.weights[where][3] = -256.0  # the edge is exported
     m.c_header()
 
 
