@@ -330,8 +330,8 @@ static cpg_scalar lwr_f(cpg_scalar a0, cpg_scalar a1, cpg_scalar inv_den, cpg_sc
 #if defined(CPG_FIXED_POINT)
 /* lwr_f for sums of a window bounded as in lwr_window_sums (|a0|, |a1| <
  * 2^14): the same value without the range tests. */
-static cpg_scalar lwr_f_unchecked(cpg_scalar a0, cpg_scalar a1, cpg_scalar inv_den,
-                                  cpg_scalar cphi, cpg_scalar sphi, cpg_scalar r)
+static cpg_scalar lwr_f_unchecked(cpg_scalar a0, cpg_scalar a1, cpg_scalar inv_den, cpg_scalar cphi,
+                                  cpg_scalar sphi, cpg_scalar r)
 {
     const cpg_scalar num =
         cpg_add_unchecked(cpg_mul_unit_unchecked(a0, cphi), cpg_mul_unit_unchecked(a1, sphi));
@@ -363,25 +363,32 @@ cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar p
     return CPG_OK;
 }
 
-/* The window sums of eq (6) for both regressors of a pair at kernels k..k+n_win-1:
- * s = {sum psi w0, sum psi w1} of a, then of b, then sum psi. Unchecked (Q16.16
- * without saturation tests; the same values): |cos c cos phi + sin c sin phi|
- * <= 1 and |h (cd - 1)| <= 2.0001 CPG_LWR_H_MAX always, and with n_win <= CPG_LWR_MAX_WINDOW kernels of psi <= 1 and
- * weights within +-CPG_LWR_WEIGHT_MAX every sum stays below 41 * 256 (plus
- * one LSB per term), far inside the range. */
+/* The window sums of eq (6) for both regressors of a pair at kernels
+ * k..k+n_win-1: s = {sum psi w0, sum psi w1} of a, then of b, then sum psi.
+ * Some terms need no saturation test in Q16.16 (the same values without it):
+ * |cos c cos phi + sin c sin phi| <= 1 and |h (cd - 1)| <= 2.0001 CPG_LWR_H_MAX
+ * always, and sum psi <= n_win <= 256. With unchecked, the weighted sums too:
+ * n_win <= CPG_LWR_MAX_WINDOW kernels of psi <= 1 and weights within
+ * +-CPG_LWR_WEIGHT_MAX keep each below 41 * 256 (plus one LSB per term). */
 static inline void lwr_window_sums(const cpg_lwr *a, const cpg_lwr *b, int k, int n_win,
-                                   cpg_scalar cphi, cpg_scalar sphi, bool unchecked,
-                                   cpg_scalar s[5])
+                                   cpg_scalar phi_w, cpg_scalar cphi, cpg_scalar sphi, bool tables,
+                                   bool unchecked, cpg_scalar s[5])
 {
     const int n = a->n_basis;
     const cpg_scalar h = a->def.h;
     for (int i = 0; i < n_win; ++i)
     {
-        /* the tick's von Mises kernel from the tables, lwr_psi's expression */
-        const cpg_scalar cd = cpg_add_unchecked(cpg_mul_unit_unchecked(a->cos_c[k], cphi),
-                                                cpg_mul_unit_unchecked(a->sin_c[k], sphi));
-        /* |h (cd - 1)| <= 1e4 * 2.0001: in range for every accepted width */
-        const cpg_scalar psi = cpg_exp(cpg_mul_unchecked(h, cpg_add_unchecked(cd, CPG_S(-1.0))));
+        cpg_scalar psi;
+        if (tables) /* the tick's von Mises kernel from the tables, lwr_psi's expression */
+        {
+            const cpg_scalar cd = cpg_add_unchecked(cpg_mul_unit_unchecked(a->cos_c[k], cphi),
+                                                    cpg_mul_unit_unchecked(a->sin_c[k], sphi));
+            psi = cpg_exp(cpg_mul_unchecked(h, cpg_add_unchecked(cd, CPG_S(-1.0))));
+        }
+        else
+        {
+            psi = lwr_psi(a, k, phi_w, cphi, sphi);
+        }
         const cpg_scalar *wa = a->w + 2 * k, *wb = b->w + 2 * k;
         if (unchecked)
         {
@@ -397,7 +404,7 @@ static inline void lwr_window_sums(const cpg_lwr *a, const cpg_lwr *b, int k, in
             s[2] = cpg_add(s[2], cpg_mul_unit(wb[0], psi));
             s[3] = cpg_add(s[3], cpg_mul_unit(wb[1], psi));
         }
-        s[4] = cpg_add_unchecked(s[4], psi);
+        s[4] = cpg_add_unchecked(s[4], psi); /* psi <= 1, n_win <= N <= 256 */
         if (++k == n)
             k = 0;
     }
@@ -411,36 +418,20 @@ void cpg_lwr_pair_eval(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar phi, cpg_s
     cpg_sincos(phi_w, &sn, &cs);
     const cpg_scalar cphi = cs, sphi = sn; /* in registers through the loop */
     const int n_win = 2 * a->n_half + 1;
-    int k = lwr_window_start(a, phi_w);
+    const int k = lwr_window_start(a, phi_w);
     cpg_scalar s[5] = {CPG_S(0.0), CPG_S(0.0), CPG_S(0.0), CPG_S(0.0), CPG_S(0.0)};
-    if (a->def.kernel == CPG_KERNEL_VON_MISES && a->cos_c != NULL)
-    {
+    const bool tables = a->def.kernel == CPG_KERNEL_VON_MISES && a->cos_c != NULL;
 #if defined(CPG_FIXED_POINT)
-        if (n_win <= CPG_LWR_MAX_WINDOW) /* the sums' bound (lwr_window_sums) */
-        {
-            lwr_window_sums(a, b, k, n_win, cphi, sphi, true, s);
-            const cpg_scalar inv = lwr_inv_den(s[4]);
-            f[0] = lwr_f_unchecked(s[0], s[1], inv, cphi, sphi, ra);
-            f[1] = lwr_f_unchecked(s[2], s[3], inv, cphi, sphi, rb);
-            return;
-        }
-#endif
-        lwr_window_sums(a, b, k, n_win, cphi, sphi, false, s);
-    }
-    else
+    if (tables && n_win <= CPG_LWR_MAX_WINDOW) /* the sums' bound (above) */
     {
-        for (int i = 0; i < n_win; ++i) /* every sum in the same order */
-        {
-            const cpg_scalar psi = lwr_psi(a, k, phi_w, cphi, sphi);
-            s[0] = cpg_add(s[0], cpg_mul_unit(a->w[2 * k], psi));
-            s[1] = cpg_add(s[1], cpg_mul_unit(a->w[2 * k + 1], psi));
-            s[2] = cpg_add(s[2], cpg_mul_unit(b->w[2 * k], psi));
-            s[3] = cpg_add(s[3], cpg_mul_unit(b->w[2 * k + 1], psi));
-            s[4] = cpg_add(s[4], psi);
-            if (++k == a->n_basis)
-                k = 0;
-        }
+        lwr_window_sums(a, b, k, n_win, phi_w, cphi, sphi, true, true, s);
+        const cpg_scalar inv = lwr_inv_den(s[4]);
+        f[0] = lwr_f_unchecked(s[0], s[1], inv, cphi, sphi, ra);
+        f[1] = lwr_f_unchecked(s[2], s[3], inv, cphi, sphi, rb);
+        return;
     }
+#endif
+    lwr_window_sums(a, b, k, n_win, phi_w, cphi, sphi, tables, false, s);
     const cpg_scalar inv_den = lwr_inv_den(s[4]);
     f[0] = lwr_f(s[0], s[1], inv_den, cphi, sphi, ra);
     f[1] = lwr_f(s[2], s[3], inv_den, cphi, sphi, rb);
@@ -526,8 +517,9 @@ static void lwr_rls_kernel(cpg_lwr *lwr, int k, cpg_scalar psi, cpg_scalar x0, c
     /* a weight beyond +-CPG_LWR_WEIGHT_MAX (the window sums' bound) or a P
      * that left its format: the update is skipped, alike in both builds (a NaN
      * fails the compare) */
-    if (!(cpg_abs(n0) <= CPG_LWR_WEIGHT_MAX) || !(cpg_abs(n1) <= CPG_LWR_WEIGHT_MAX) || !cpg_isfinite(q[0]) || !cpg_isfinite(q[1]) ||
-        !cpg_isfinite(q[2]) || cpg_is_saturated(q[0]) || cpg_is_saturated(q[2]))
+    if (!(cpg_abs(n0) <= CPG_LWR_WEIGHT_MAX) || !(cpg_abs(n1) <= CPG_LWR_WEIGHT_MAX) ||
+        !cpg_isfinite(q[0]) || !cpg_isfinite(q[1]) || !cpg_isfinite(q[2]) ||
+        cpg_is_saturated(q[0]) || cpg_is_saturated(q[2]))
     {
 #if defined(CPG_FIXED_POINT)
         ++lwr->n_saturated; /* nothing is non-finite in fixed point */
@@ -765,8 +757,8 @@ cpg_status cpg_lwr_check_weights(const cpg_scalar *w, int n)
 {
     cpg_status s = CPG_OK;
     for (int i = 0; i < n; ++i)
-        s = cpg_status_worst(s, cpg_check_range(w[i], cpg_neg(CPG_LWR_WEIGHT_MAX),
-                                                CPG_LWR_WEIGHT_MAX));
+        s = cpg_status_worst(
+            s, cpg_check_range(w[i], cpg_neg(CPG_LWR_WEIGHT_MAX), CPG_LWR_WEIGHT_MAX));
     return s;
 }
 

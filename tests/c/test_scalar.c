@@ -314,7 +314,7 @@ static int test_scalar_fixed_fast_paths(void)
         CPG_ENSURE(cpg_recip(d) == cpg_div(S(1.0), d));
     /* cpg_mul on the Cortex-M0 takes four 32-bit products for |a|, |b| < 128:
      * the 64-bit reference across that edge, both signs, every pairing */
-    static const cpg_scalar m_edge[] = {0x7FFFFF, 0x800000, 0x7FFF00, 0x800001, 0x10000,
+    static const cpg_scalar m_edge[] = {0x7FFFFF, 0x800000, 0x7FFF00, 0x800001,  0x10000,
                                         0xFFFF,   0x1,      0x12345,  0x7FFFFF00};
     const int n_edge = (int)(sizeof m_edge / sizeof m_edge[0]);
     for (int i = 0; i < 2 * n_edge; ++i)
