@@ -65,6 +65,10 @@ static cpg_scalar fw_storage[CPG_CONTROLLER_STORAGE_LEN(FW_N_BASIS, 1)];
 static cpg_scalar fw_storage[CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(FW_N_BASIS)];
 #endif
 static volatile bool fw_done;
+/* the 1 kHz tick's period, converted once: exact in both builds (a Q16.16
+ * CPG_S(0.001) is 1.0071 ms) at no cost per tick (cpg_controller_tick_ts) */
+#define FW_TICK_US 1000u
+static cpg_tstep fw_tick_period;
 
 /* per-tick measurement, SysTick counts */
 static uint32_t fw_ticks, fw_count_max;
@@ -143,6 +147,7 @@ static int fw_init(void)
     def.lwr.learn = FW_LEARN != 0;
     def.weights_in_place = FW_LEARN == 0;
     def.phase_coupling = CPG_S(FW_PHASE_COUPLING);
+    fw_tick_period = cpg_tstep_from_us(FW_TICK_US);
     FW_STACK_BEGIN(FW_STACK_WINDOW);
     const cpg_status s =
         cpg_controller_init(&fw_ctl, &def, fw_storage, sizeof fw_storage / sizeof fw_storage[0]);
@@ -172,7 +177,7 @@ static void fw_tick(void)
     cpg_output out;
     FW_STACK_BEGIN(FW_STACK_WINDOW / 4u);
     const uint32_t c0 = fw_now();
-    const cpg_status s = cpg_controller_tick(&fw_ctl, &in, CPG_S(0.001), &out);
+    const cpg_status s = cpg_controller_tick_ts(&fw_ctl, &in, fw_tick_period, &out);
     const uint32_t c1 = fw_now();
     const uint32_t used = FW_STACK_END(FW_STACK_WINDOW / 4u);
     if (used > fw_stack_tick)

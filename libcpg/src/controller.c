@@ -752,6 +752,17 @@ cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_s
     return s;
 }
 
+cpg_status cpg_controller_tick_ts(cpg_controller *ctl, const cpg_sensors *sensors, cpg_tstep ts,
+                                  cpg_output *out)
+{
+#if defined(CPG_FIXED_POINT)
+    /* both constructors round dt_q28 to dt so; anything else is not a step */
+    if (ts.dt_q28 < 0 || ts.dt != (cpg_scalar)(((uint32_t)ts.dt_q28 + 2048u) >> 12))
+        ts.dt = -1; /* refused by the tick's step check, with its status */
+#endif
+    return controller_tick(ctl, sensors, ts, out);
+}
+
 cpg_status cpg_controller_run(cpg_controller *ctl, const cpg_sensors *sensors, cpg_scalar dt,
                               size_t n, cpg_output *out)
 {

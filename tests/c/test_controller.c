@@ -1025,6 +1025,39 @@ static int test_controller_time_base_us(void)
     CPG_ENSURE_OK(cpg_controller_run_us(&ctl, batch, 1000u, 3, outs));
     CPG_ENSURE_NEAR(D(ctl.time), 2.003, cpg_is_fixed_point() ? 1.6e-5 : 1e-4);
     CPG_ENSURE_STATUS(cpg_controller_run_us(&ctl, batch, 0u, 3, outs), CPG_ERR_ARG);
+    /* cpg_controller_tick_ts with the step made once is the microsecond tick
+     * bit for bit; a step whose fields disagree, or out of range, is refused
+     * with nothing changed */
+    cpg_controller twin = ctl;
+    cpg_output out_twin;
+    const cpg_tstep ms = cpg_tstep_from_us(1000u);
+    for (int i = 0; i < 500; ++i)
+    {
+        in.contact[0] = (i / 150) % 2 == 0;
+        in.contact[1] = !in.contact[0];
+        in.q[1] = S(0.001 * (double)(i % 11));
+        CPG_ENSURE_OK(cpg_controller_tick_ts(&ctl, &in, ms, &out));
+        CPG_ENSURE_OK(cpg_controller_tick_us(&twin, &in, 1000u, &out_twin));
+        CPG_ENSURE(memcmp(&out, &out_twin, sizeof out) == 0);
+    }
+    CPG_ENSURE(out.steps > 0); /* heel strikes included */
+    const cpg_controller keep = ctl;
+    cpg_tstep bad = ms;
+#if defined(CPG_FIXED_POINT)
+    bad.dt_q28 += 4096; /* one LSB of dt away from its own dt */
+    CPG_ENSURE_STATUS(cpg_controller_tick_ts(&ctl, &in, bad, &out), CPG_ERR_ARG);
+    bad.dt_q28 = -1;
+    CPG_ENSURE_STATUS(cpg_controller_tick_ts(&ctl, &in, bad, &out), CPG_ERR_ARG);
+    bad = ms;
+#endif
+    bad.dt = S(-0.001);
+    CPG_ENSURE_STATUS(cpg_controller_tick_ts(&ctl, &in, bad, &out), CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_controller_tick_ts(&ctl, &in, cpg_tstep_from_us(20010u), &out),
+                      CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_controller_tick_ts(&ctl, &in, cpg_tstep_from_s(S(0.5)), &out),
+                      CPG_ERR_ARG);
+    CPG_ENSURE(memcmp(&keep, &ctl, sizeof ctl) == 0);
+    CPG_ENSURE_OK(cpg_controller_tick_ts(&ctl, &in, cpg_tstep_from_s(S(0.001)), &out));
     return 0;
 }
 

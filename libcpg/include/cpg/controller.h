@@ -90,7 +90,8 @@
 ///
 /// Time base: cpg_controller_tick_us takes the tick period in integer
 /// microseconds, exact in both builds (the Q16.16 dt of 1 ms is 66 LSB =
-/// 1.0071 ms; through cpg_tstep the fixed build keeps it to 2^-28 s).
+/// 1.0071 ms; through cpg_tstep the fixed build keeps it to 2^-28 s);
+/// cpg_controller_tick_ts takes that step converted once.
 ///
 /// Fixed-point behavior: as the composed modules.
 #ifndef CPG_CONTROLLER_H
@@ -285,6 +286,13 @@ CPG_API cpg_status cpg_controller_tick(cpg_controller *ctl, const cpg_sensors *s
 /// @param[in] dt_us step [us], in [10, dt_max]
 CPG_API cpg_status cpg_controller_tick_us(cpg_controller *ctl, const cpg_sensors *sensors,
                                           uint32_t dt_us, cpg_output *out);
+/// cpg_controller_tick with a step made once by cpg_tstep_from_us (or
+/// cpg_tstep_from_s): the exact time base of cpg_controller_tick_us without
+/// its conversion in every call (firmware at a fixed rate).
+/// @param[in] ts step from cpg_tstep_from_us/_s, in [CPG_DT_MIN, dt_max]; a step
+///            whose fields disagree (not made by those) is CPG_ERR_ARG
+CPG_API cpg_status cpg_controller_tick_ts(cpg_controller *ctl, const cpg_sensors *sensors,
+                                          cpg_tstep ts, cpg_output *out);
 /// Replace the learned weights of one joint type (2 n_basis values, each
 /// within +-CPG_VALUE_MAX) [rad]; on error nothing changes.
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE, CPG_ERR_NUMERIC, CPG_ERR_STATE
