@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
-"""Cycle ESTIMATE of cpg_controller_tick from a QEMU instruction trace.
+"""Cycle ESTIMATE of the controller tick (stack.TICK) from a QEMU instruction trace.
 
     cycles.py <m4|m0> <machine> <image.elf> <objdump> [first_tick] [n_ticks]
 
 Runs the image under qemu-system-arm -icount shift=0 with -d in_asm,exec,nochain
 (every executed translation block logged, none chained), keeps the blocks of
-the functions reachable from cpg_controller_tick in the image's call graph
+the functions reachable from the tick entry in the image's call graph
 (libm and libgcc included) over the ticks [first_tick, first_tick + n_ticks)
 (default 1000 and 1200: walking, about two steps with their heel strikes),
 classifies every executed instruction and multiplies the class counts by the
@@ -42,7 +42,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stack import call_graph  # noqa: E402
+from stack import TICK, call_graph  # noqa: E402
 
 HZ = {"m4": 168_000_000, "m0": 48_000_000}
 P_M4 = 2
@@ -134,13 +134,13 @@ def main():
     first = int(sys.argv[5]) if len(sys.argv) > 5 else 1000
     count = int(sys.argv[6]) if len(sys.argv) > 6 else 1200
     graph, syms = call_graph(elf, objdump), symbols(elf)
-    keep, todo = set(), ["cpg_controller_tick"]
+    keep, todo = set(), [TICK]
     while todo:
         f = todo.pop()
         if f not in keep:
             keep.add(f)
             todo.extend(graph.get(f, ()))
-    tick_pc = syms["cpg_controller_tick"]
+    tick_pc = syms[TICK]
     cmd = ["qemu-system-arm", "-M", machine, "-nographic", "-monitor", "none", "-serial", "none",
            "-semihosting-config", "enable=on,target=native", "-icount", "shift=0,sleep=off",
            "-d", "in_asm,exec,nochain", "-D", "/dev/stdout", "-kernel", elf]

@@ -4,7 +4,7 @@
     flashsplit.py <image.elf> <libcpg.a> <objdump>
 
 Prints "FLASHSPLIT tick <B> init_only <B> other <B> total <B>": the libcpg functions
-reachable from cpg_controller_tick, those reachable only from cpg_controller_init, and the
+reachable from the images' tick entry (stack.TICK), those reachable only from cpg_controller_init, and the
 rest (text sizes from nm -S; rodata is not attributed).
 """
 import os
@@ -12,7 +12,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stack import call_graph  # noqa: E402
+from stack import TICK, call_graph  # noqa: E402
 
 
 def reach(graph, root):
@@ -37,7 +37,7 @@ def main():
     for p in (ln.split() for ln in out.splitlines()):
         if len(p) == 4 and p[2] in "tT" and (p[3] in lib or p[3].split(".")[0] in lib):
             sizes[p[3]] = int(p[1], 16)
-    tick, init = reach(graph, "cpg_controller_tick"), reach(graph, "cpg_controller_init")
+    tick, init = reach(graph, TICK), reach(graph, "cpg_controller_init")
     t = sum(n for f, n in sizes.items() if f in tick)
     i = sum(n for f, n in sizes.items() if f in init and f not in tick)
     o = sum(sizes.values()) - t - i

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-"""Worst-case stack of one call (default cpg_controller_tick) from gcc's
+"""Worst-case stack of one call (default the images' tick entry, TICK) from gcc's
 -fstack-usage files and the call graph of the linked image.
 
     stack.py <image.elf> <objdump> <build dir with .su files> [entry]
@@ -12,6 +12,9 @@ import os
 import re
 import subprocess
 import sys
+
+#: The tick entry the firmware images call (main.c): the root of every per-tick figure.
+TICK = "cpg_controller_tick_ts"
 
 
 def read_su(root):
@@ -47,7 +50,7 @@ def call_graph(elf, objdump):
 
 def main():
     elf, objdump, root = sys.argv[1:4]
-    entry = sys.argv[4] if len(sys.argv) > 4 else "cpg_controller_tick"
+    entry = sys.argv[4] if len(sys.argv) > 4 else TICK
     su, graph = read_su(root), call_graph(elf, objdump)
     unknown, memo = set(), {}
 

@@ -593,7 +593,11 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
     }
     /* every oscillator runs at omega_hat (cpg_gait): one phase advance for all four DMPs */
     const cpg_scalar omega = ctl->gait.osc[CPG_JOINT_L_HIP].omega;
+#if defined(CPG_FIXED_POINT)
+    const cpg_scalar w_dt = ctl->gait.w_dt; /* cpg_tstep_mul(omega, ts), made by the gait step */
+#else
     const cpg_scalar w_dt = cpg_tstep_mul(omega, ts);
+#endif
     for (int hip = CPG_JOINT_L_HIP; hip < CPG_JOINT_COUNT && s == CPG_OK; hip += 2)
     {
         const int knee = hip + 1; /* cpg_joint order: each leg's hip, then its knee */

@@ -196,6 +196,7 @@ cpg_status cpg_gait_step_ts(cpg_gait *gait, const bool *contact, cpg_tstep ts,
 #if defined(CPG_FIXED_POINT)
     /* the oscillators share omega_hat: one exact product omega dt for all */
     int64_t w_dt44 = cpg_mul_wide(gait->osc[0].omega, ts.dt_q28);
+    gait->w_dt = cpg_sat64((w_dt44 + ((int64_t)1 << 27)) >> 28); /* = cpg_tstep_mul(omega, ts) */
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
         if (j > 0 && gait->osc[j].omega != gait->osc[j - 1].omega)
