@@ -121,7 +121,7 @@ typedef struct cpg_gait
 #if defined(CPG_FIXED_POINT)
     uint32_t strike_sub; ///< t_since_strike below one LSB [2^-28 s].
     uint32_t time_sub;   ///< time below one LSB [2^-28 s].
-    cpg_scalar w_dt;     ///< osc[0]'s phase advance of the last step, cpg_tstep_mul(omega, dt) [rad].
+    cpg_scalar w_dt; ///< osc[0]'s phase advance of the last step, cpg_tstep_mul(omega, dt) [rad].
 #endif
     cpg_gait_kept def; ///< What init keeps of the def.
 } cpg_gait;
