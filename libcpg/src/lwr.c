@@ -390,6 +390,7 @@ static inline void lwr_window_sums(const cpg_lwr *a, const cpg_lwr *b, int k, in
             psi = lwr_psi(a, k, phi_w, cphi, sphi);
         }
         const cpg_scalar *wa = a->w + 2 * k, *wb = b->w + 2 * k;
+#if defined(CPG_FIXED_POINT)
         if (unchecked)
         {
             s[0] = cpg_add_unchecked(s[0], cpg_mul_frac_unchecked(wa[0], psi));
@@ -398,6 +399,9 @@ static inline void lwr_window_sums(const cpg_lwr *a, const cpg_lwr *b, int k, in
             s[3] = cpg_add_unchecked(s[3], cpg_mul_frac_unchecked(wb[1], psi));
         }
         else
+#else
+        (void)unchecked; /* float: nothing saturates */
+#endif
         {
             s[0] = cpg_add(s[0], cpg_mul_unit(wa[0], psi));
             s[1] = cpg_add(s[1], cpg_mul_unit(wa[1], psi));

@@ -541,6 +541,12 @@ static int test_controller_bad_defs(void)
     cpg_controller before = ctl;
     CPG_ENSURE_STATUS(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_NUMERIC);
     CPG_ENSURE(memcmp(&before, &ctl, sizeof ctl) == 0);
+    /* the same weights given later to a controller at r0 = 100: the limit-cycle
+     * pre-run of set_weights fails, nothing changes */
+    bad.weights[CPG_TYPE_HIP] = d.weights[CPG_TYPE_HIP];
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &bad, storage, len));
+    ENSURE_CTL_UNCHANGED(cpg_controller_set_weights(&ctl, CPG_TYPE_KNEE, w_big, 2 * NB),
+                         CPG_ERR_NUMERIC);
     CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, len));
     /* valid new weights move the stored limit cycle */
     const cpg_scalar y_before = ctl.cycle_y[CPG_TYPE_KNEE][0];
