@@ -181,25 +181,47 @@ static int test_lwr_predict_golden(void)
 
 /* The kernels are a partition of unity: equal local models w_k = (a, b) give
  * exactly f = r (a cos phi + b sin phi) at every phase. */
+/* Equal weights give f = r (w0 cos phi + w1 sin phi) whatever the kernels
+ * (eq 6 normalises by sum psi): the default regressor, and a wide window
+ * (N = 100, h = 5: 63 kernels, beyond CPG_LWR_MAX_WINDOW, so the window sums
+ * keep their saturation tests in Q16.16), with small weights and with the
+ * largest accepted (CPG_LWR_WEIGHT_MAX). */
 static int test_lwr_predict_partition_of_unity(void)
 {
-    cpg_lwr_def d = cpg_lwr_default_def();
-    cpg_lwr lwr;
-    if (init_lwr(&lwr, &d))
-        return 1;
-    cpg_scalar w[2 * NB];
-    for (int k = 0; k < NB; ++k)
+    static const struct
     {
-        w[2 * k] = S(0.4);
-        w[2 * k + 1] = S(-0.25);
-    }
-    CPG_ENSURE_OK(cpg_lwr_set_weights(&lwr, w, 2 * NB));
-    for (int i = 0; i < 200; ++i)
+        int n;
+        double h, w0, w1;
+    } cases[] = {{NB, 62.5, 0.4, -0.25},
+                 {100, 5.0, 0.4, -0.25},
+                 {NB, 62.5, 256.0, -256.0},
+                 {100, 5.0, -256.0, 256.0}};
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; ++c)
     {
-        double phi = -7.0 + 0.0713 * i, r = 0.7;
-        cpg_scalar f;
-        CPG_ENSURE_OK(cpg_lwr_predict(&lwr, S(phi), S(r), &f));
-        CPG_ENSURE_NEAR(D(f), r * (0.4 * cos(phi) - 0.25 * sin(phi)), TOL_F);
+        cpg_lwr_def d = cpg_lwr_default_def();
+        d.n_basis = cases[c].n;
+        d.h = S(cases[c].h);
+        cpg_lwr lwr;
+        if (init_lwr(&lwr, &d))
+            return 1;
+        if (cases[c].n == 100)
+            CPG_ENSURE(2 * lwr.n_half + 1 > CPG_LWR_MAX_WINDOW);
+        static cpg_scalar w[2 * 100];
+        for (int k = 0; k < cases[c].n; ++k)
+        {
+            w[2 * k] = S(cases[c].w0);
+            w[2 * k + 1] = S(cases[c].w1);
+        }
+        CPG_ENSURE_OK(cpg_lwr_set_weights(&lwr, w, 2 * (size_t)cases[c].n));
+        const double scale = fabs(cases[c].w0) < 1.0 ? 1.0 : fabs(cases[c].w0);
+        for (int i = 0; i < 200; ++i)
+        {
+            double phi = -7.0 + 0.0713 * i, r = 0.7;
+            cpg_scalar f;
+            CPG_ENSURE_OK(cpg_lwr_predict(&lwr, S(phi), S(r), &f));
+            CPG_ENSURE_NEAR(D(f), r * (cases[c].w0 * cos(phi) + cases[c].w1 * sin(phi)),
+                            TOL_F * scale);
+        }
     }
     return 0;
 }
