@@ -135,7 +135,8 @@ for v in float q16; do
   cmake --build $B/host-$v --target cpg -j2 > /dev/null
   cc -std=gnu99 -O2 -ffp-contract=off $def -Ilibcpg/include -Ifirmware_stub/data firmware_stub/tools/shortcuts.c \
     $B/host-$v/libcpg/libcpg.a -lm -o $B/host-$v/shortcuts
-  $B/host-$v/shortcuts | sed 's/^SHORTCUT /  /'
+  $B/host-$v/shortcuts > $B/host-$v/shortcuts.txt || verdict=1
+  sed 's/^SHORTCUT /  /' $B/host-$v/shortcuts.txt
 done
 echo
 [ $verdict = 0 ] && echo "bench_firmware: every target met" \

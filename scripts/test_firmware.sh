@@ -16,7 +16,8 @@
 #  4. a header/library scalar mismatch fails to link;
 #  5. host agreement of the two builds: DMP outputs over the 10 s closed-loop
 #     sensor sequence within 1e-3 rad; on-line RLS learning of the bundled human
-#     cycle in Q16.16 within 0.5 deg RMS of the demonstration;
+#     cycle in Q16.16 within 0.5 deg RMS of the demonstration; the forcing term's
+#     kernel-window shortcuts within 1e-3 rad of a float64 evaluation;
 #  6. the gated figures (firmware_stub/targets.txt, column ci): QEMU instruction
 #     counts, libcpg flash, controller RAM and painted stack, each printed with its
 #     limit and margin (deterministic: QEMU -icount); compare.py's own tests;
@@ -184,6 +185,13 @@ for v in float q16; do
   awk '$2 == "hip" || $2 == "knee" { if ($4 ~ /^[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?$/ && $4 + 0 <= 0.5) ok++ }
        END { exit !(ok == 2 && NR == 2) }' $B/rls_$v.txt \
     || { echo "$v RLS learning: not two finite RMS figures <= 0.5 deg"; fail=1; }
+done
+# the kernel-window shortcuts against a float64 evaluation of the models (N = 25, 50), each
+# build's error <= 1e-3 rad (firmware_stub/tools/shortcuts.c)
+for v in float q16; do
+  cc -std=gnu99 -O2 -ffp-contract=off $([ $v = q16 ] && echo -DCPG_FIXED_POINT) -Ilibcpg/include \
+    -Ifirmware_stub/data firmware_stub/tools/shortcuts.c $B/host-$v/libcpg/libcpg.a -lm -o $B/host-$v/shortcuts
+  $B/host-$v/shortcuts | sed "s/^SHORTCUT /$v /" || fail=1
 done
 
 if [ "${FW_TARGET_TESTS:-1}" != 0 ]; then

@@ -7,7 +7,9 @@
  *   library  |cpg_lwr_predict - windowed float64 reference|: everything else
  *            (cos(phi - c) from precomputed centre cos/sin, float or Q16.16
  *            arithmetic, libm or table exp/sin/cos);
- * both in rad and relative to max |f|. Prints "SHORTCUT ..." lines. */
+ * both in rad and relative to max |f|. Prints "SHORTCUT ..." lines; exits 1
+ * when the library's error exceeds LIBRARY_MAX (Q16.16 arithmetic over the
+ * window measures below 3e-4 rad; a wrapped product once gave 0.6). */
 #include "cpg/cpg.h"
 
 #include "fw_model25.h"
@@ -16,7 +18,9 @@
 #include <math.h>
 #include <stdio.h>
 
-static void run(const char *name, const cpg_scalar *w, int n, cpg_scalar h_s)
+#define LIBRARY_MAX 1e-3 /* rad */
+
+static int run(const char *name, const cpg_scalar *w, int n, cpg_scalar h_s)
 {
     cpg_lwr_def d = cpg_lwr_default_def();
     d.n_basis = n;
@@ -24,9 +28,12 @@ static void run(const char *name, const cpg_scalar *w, int n, cpg_scalar h_s)
     d.learn = false;
     static cpg_scalar st[CPG_LWR_STORAGE_LEN(64, 0)];
     cpg_lwr lwr;
-    if (cpg_lwr_init(&lwr, &d, st, sizeof st / sizeof st[0]) != CPG_OK)
-        return;
-    (void)cpg_lwr_set_weights(&lwr, w, 2u * (size_t)n);
+    if (cpg_lwr_init(&lwr, &d, st, sizeof st / sizeof st[0]) != CPG_OK ||
+        cpg_lwr_set_weights(&lwr, w, 2u * (size_t)n) != CPG_OK)
+    {
+        printf("SHORTCUT %s N=%d: FAIL, the model is refused\n", name, n);
+        return 1;
+    }
     const double h = (double)cpg_to_float(h_s), r = (double)cpg_to_float(cpg_from_float(0.7f)),
                  dc = 2.0 * M_PI / n;
     double e_win = 0.0, e_lib = 0.0, f_max = 0.0;
@@ -60,16 +67,18 @@ static void run(const char *name, const cpg_scalar *w, int n, cpg_scalar h_s)
         f_max = fmax(f_max, fabs(full));
     }
     printf("SHORTCUT %s %s N=%d window=%d kernels: window %.2e rad (%.1e rel), library %.2e rad "
-           "(%.1e rel), max|f| %.3f rad\n",
+           "(%.1e rel), max|f| %.3f rad%s\n",
            cpg_is_fixed_point() ? "Q16.16" : "float", name, n, 2 * lwr.n_half + 1, e_win,
-           e_win / f_max, e_lib, e_lib / f_max, f_max);
+           e_win / f_max, e_lib, e_lib / f_max, f_max,
+           e_lib <= LIBRARY_MAX ? "" : " FAIL (library above 1e-3 rad)");
+    return e_lib <= LIBRARY_MAX ? 0 : 1;
 }
 
 int main(void)
 {
-    run("hip", fw_model25_w_hip, 25, FW_MODEL25_H);
-    run("knee", fw_model25_w_knee, 25, FW_MODEL25_H);
-    run("hip", fw_model50_w_hip, 50, FW_MODEL50_H);
-    run("knee", fw_model50_w_knee, 50, FW_MODEL50_H);
-    return 0;
+    int bad = run("hip", fw_model25_w_hip, 25, FW_MODEL25_H);
+    bad |= run("knee", fw_model25_w_knee, 25, FW_MODEL25_H);
+    bad |= run("hip", fw_model50_w_hip, 50, FW_MODEL50_H);
+    bad |= run("knee", fw_model50_w_knee, 50, FW_MODEL50_H);
+    return bad;
 }

@@ -226,6 +226,20 @@ void cpg_lwr_reset(cpg_lwr *lwr)
 }
 
 /* Activation of kernel k at wrapped phase phi_w (cos/sin of phi given). */
+/* cos(phi - c) - 1 <= 0, bounded: from two rounded products cos(phi - c)
+ * exceeds 1 by an LSB next to a kernel centre in Q16.16, and then psi =
+ * exp(h (cd - 1)) > 1, which the kernel is not (and the window sums'
+ * unchecked products assume: psi 1 + 450 LSB, N = 50, wrapped their 32-bit
+ * product). Float: left as is, nothing wraps. */
+static inline cpg_scalar lwr_cos_dist(cpg_scalar cd_minus_1)
+{
+#if defined(CPG_FIXED_POINT)
+    return cd_minus_1 & (cd_minus_1 >> 31); /* min(x, 0), branch-free (>> as in scalar.h) */
+#else
+    return cd_minus_1;
+#endif
+}
+
 static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scalar cphi,
                           cpg_scalar sphi)
 {
@@ -245,7 +259,7 @@ static cpg_scalar lwr_psi(const cpg_lwr *lwr, int k, cpg_scalar phi_w, cpg_scala
             cpg_sincos(cpg_mul(cpg_from_int(k), lwr->dc), &sc, &cc);
         }
         const cpg_scalar cd = cpg_add(cpg_mul_unit(cc, cphi), cpg_mul_unit(sc, sphi));
-        return cpg_exp(cpg_mul(lwr->def.h, cpg_sub(cd, CPG_S(1.0))));
+        return cpg_exp(cpg_mul(lwr->def.h, lwr_cos_dist(cpg_sub(cd, CPG_S(1.0)))));
     }
     cpg_scalar d = cpg_sub(phi_w, cpg_mul(cpg_from_int(k), lwr->dc));
     return cpg_exp(cpg_neg(cpg_mul(lwr->def.h, cpg_mul(d, d))));
@@ -366,9 +380,10 @@ cpg_status cpg_lwr_predict_pair(const cpg_lwr *a, const cpg_lwr *b, cpg_scalar p
 /* The window sums of eq (6) for both regressors of a pair at kernels
  * k..k+n_win-1: s = {sum psi w0, sum psi w1} of a, then of b, then sum psi.
  * Some terms need no saturation test in Q16.16 (the same values without it):
- * |cos c cos phi + sin c sin phi| <= 1 and |h (cd - 1)| <= 2.0001 CPG_LWR_H_MAX
- * always, and sum psi <= n_win <= 256. With unchecked, the weighted sums too:
- * n_win <= CPG_LWR_MAX_WINDOW kernels of psi <= 1 and weights within
+ * |cos c cos phi + sin c sin phi| <= 1 + 1 LSB, |h (cd - 1)| <= 2.0001
+ * CPG_LWR_H_MAX, psi <= 1 (lwr_cos_dist) and sum psi <= n_win <= 256
+ * always. With unchecked, the weighted sums too: n_win <=
+ * CPG_LWR_MAX_WINDOW kernels of psi <= 1 and weights within
  * +-CPG_LWR_WEIGHT_MAX keep each below 41 * 256 (plus one LSB per term). */
 static inline void lwr_window_sums(const cpg_lwr *a, const cpg_lwr *b, int k, int n_win,
                                    cpg_scalar phi_w, cpg_scalar cphi, cpg_scalar sphi, bool tables,
@@ -383,7 +398,7 @@ static inline void lwr_window_sums(const cpg_lwr *a, const cpg_lwr *b, int k, in
         {
             const cpg_scalar cd = cpg_add_unchecked(cpg_mul_unit_unchecked(a->cos_c[k], cphi),
                                                     cpg_mul_unit_unchecked(a->sin_c[k], sphi));
-            psi = cpg_exp(cpg_mul_unchecked(h, cpg_add_unchecked(cd, CPG_S(-1.0))));
+            psi = cpg_exp(cpg_mul_unchecked(h, lwr_cos_dist(cpg_add_unchecked(cd, CPG_S(-1.0)))));
         }
         else
         {

@@ -226,6 +226,38 @@ static int test_lwr_predict_partition_of_unity(void)
     return 0;
 }
 
+/* At (and next to) a kernel centre the rounded cos(phi - c) can exceed 1 by an
+ * LSB in Q16.16, so psi = exp(h (cd - 1)) can exceed 1 unless bounded: with
+ * a narrow kernel (N = 50, h = 450) and weights whose fractional part fills
+ * 16 bits, the window sums must still be the partition of unity's f. */
+static int test_lwr_predict_at_kernel_centres(void)
+{
+    cpg_lwr_def d = cpg_lwr_default_def();
+    d.n_basis = 50;
+    d.h = S(450.0);
+    cpg_lwr lwr;
+    if (init_lwr(&lwr, &d))
+        return 1;
+    const double w0 = 1.0 - 1.0 / 65536.0, w1 = -1.0 - 1.0 / 65536.0, r = 0.7;
+    static cpg_scalar w[2 * 50];
+    for (int k = 0; k < 50; ++k)
+    {
+        w[2 * k] = S(w0);
+        w[2 * k + 1] = S(w1);
+    }
+    CPG_ENSURE_OK(cpg_lwr_set_weights(&lwr, w, 100));
+    for (int k = 0; k < 50; ++k)
+        for (int j = -4; j <= 4; ++j)
+        {
+            const cpg_scalar phi_s = S(6.283185307179586 * k / 50.0 + j / 65536.0); /* LSB steps */
+            const double phi = D(phi_s);
+            cpg_scalar f;
+            CPG_ENSURE_OK(cpg_lwr_predict(&lwr, phi_s, S(r), &f));
+            CPG_ENSURE_NEAR(D(f), r * (w0 * cos(phi) + w1 * sin(phi)), TOL_F);
+        }
+    return 0;
+}
+
 static long load_batch(void)
 {
     long n = cpg_test_read("batch_data.csv", buf, MAXN * 4);
@@ -1010,6 +1042,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_lwr_kernel_shape);
     CPG_RUN(test_lwr_predict_golden);
     CPG_RUN(test_lwr_predict_partition_of_unity);
+    CPG_RUN(test_lwr_predict_at_kernel_centres);
     CPG_RUN(test_lwr_batch_golden);
     CPG_RUN(test_lwr_rls_matches_batch);
     CPG_RUN(test_lwr_p_bounded);
