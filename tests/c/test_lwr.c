@@ -258,6 +258,73 @@ static int test_lwr_predict_at_kernel_centres(void)
     return 0;
 }
 
+/* The same identity over drawn regressors (a fixed-seed generator): N in
+ * 2..CPG_LWR_MAX_BASIS, widths from 0.1 to 1e4 (windows of 1 to N kernels, on
+ * both sides of CPG_LWR_MAX_WINDOW), equal weights anywhere within
+ * +-CPG_LWR_WEIGHT_MAX (fractions drawn down to the LSB) and phases drawn,
+ * at kernel centres and an LSB beside them. Any wrapped or saturated term of
+ * the window sums is an error of a weight's size, far above the tolerance. */
+static uint32_t draw_state = 12345u;
+static double draw(void) /* uniform in [0, 1) */
+{
+    draw_state = draw_state * 1664525u + 1013904223u;
+    return (double)(draw_state >> 8) / 16777216.0;
+}
+
+/* a weight within +-big; half of them with a fraction just below 1 (the
+ * largest low half-words, where a wrapped 32-bit product shows first) */
+static double draw_weight(double big)
+{
+    const double sign = draw() < 0.5 ? -1.0 : 1.0;
+    const double whole = floor(draw() * big);
+    const double frac = draw() < 0.5 ? 1.0 - (1.0 + floor(draw() * 64.0)) / 65536.0 : draw();
+    return D(S(sign * fmin(whole + frac, big)));
+}
+
+static int test_lwr_predict_partition_drawn(void)
+{
+    static cpg_scalar w[2 * CPG_LWR_MAX_BASIS];
+    for (int c = 0; c < 300; ++c)
+    {
+        cpg_lwr_def d = cpg_lwr_default_def();
+        d.n_basis = 2 + (int)(draw() * (CPG_LWR_MAX_BASIS - 1));
+        /* widths up to 1e4 where a kernel half-way between centres still weighs
+         * 0.05 (narrower, den has holes between the kernels, f -> 0 by design) */
+        const double h_top = fmin(1e4, 3.0 / (1.0 - cos(3.141592653589793 / d.n_basis)));
+        d.h = S(0.1 * exp(draw() * log(h_top / 0.1)));
+        cpg_lwr lwr;
+        if (init_lwr(&lwr, &d))
+            return 1;
+        double big = draw() < 0.3 ? 256.0 : 8.0;
+#if defined(CPG_FIXED_POINT)
+        /* Q16.16: a window wider than CPG_LWR_MAX_WINDOW sums with saturation,
+         * in range while n_win |w| < 32767 (lwr.h) */
+        big = fmin(big, 30000.0 / (2 * lwr.n_half + 1));
+#endif
+        const double w0 = draw_weight(big), w1 = draw_weight(big);
+        for (int k = 0; k < d.n_basis; ++k)
+        {
+            w[2 * k] = S(w0);
+            w[2 * k + 1] = S(w1);
+        }
+        CPG_ENSURE_OK(cpg_lwr_set_weights(&lwr, w, 2 * (size_t)d.n_basis));
+        const double scale = fmax(1.0, fmax(fabs(w0), fabs(w1)));
+        for (int i = 0; i < 40; ++i)
+        {
+            const int k = (int)(draw() * d.n_basis);
+            const double centre = 6.283185307179586 * k / d.n_basis;
+            const double phi_d =
+                i % 2 ? centre + ((int)(draw() * 3.0) - 1) / 65536.0 : 6.283185307179586 * draw();
+            const cpg_scalar phi_s = S(phi_d);
+            const double phi = D(phi_s), r = D(S(0.25 + draw()));
+            cpg_scalar f;
+            CPG_ENSURE_OK(cpg_lwr_predict(&lwr, phi_s, S(r), &f));
+            CPG_ENSURE_NEAR(D(f), r * (w0 * cos(phi) + w1 * sin(phi)), TOL_F * scale);
+        }
+    }
+    return 0;
+}
+
 static long load_batch(void)
 {
     long n = cpg_test_read("batch_data.csv", buf, MAXN * 4);
@@ -1043,6 +1110,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_lwr_predict_golden);
     CPG_RUN(test_lwr_predict_partition_of_unity);
     CPG_RUN(test_lwr_predict_at_kernel_centres);
+    CPG_RUN(test_lwr_predict_partition_drawn);
     CPG_RUN(test_lwr_batch_golden);
     CPG_RUN(test_lwr_rls_matches_batch);
     CPG_RUN(test_lwr_p_bounded);
