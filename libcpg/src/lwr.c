@@ -670,6 +670,32 @@ cpg_status cpg_lwr_update_run(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_sca
     return CPG_OK;
 }
 
+#if defined(CPG_FIXED_POINT)
+/* round(num 2^frac / den) for den > 0, saturated to the Q16.16 rails: long
+ * division, one quotient bit per step, so no intermediate overflows (den <
+ * 2^63, so the remainder's shift stays below 2^64). Host-side batch only. */
+static cpg_scalar lwr_div_exact(int64_t num, int64_t den, int frac)
+{
+    const bool neg = num < 0;
+    const uint64_t d = (uint64_t)den;
+    const uint64_t n = neg ? (uint64_t)0 - (uint64_t)num : (uint64_t)num;
+    const uint64_t lim = (uint64_t)CPG_SCALAR_MAX;
+    uint64_t q = n / d, r = n % d;
+    for (int i = 0; i < frac && q <= lim; ++i)
+    {
+        r <<= 1;
+        q = (q << 1) | (r >= d ? 1u : 0u);
+        if (r >= d)
+            r -= d;
+    }
+    if (q <= lim && r >= d - r) /* ties away from zero, as cpg_div */
+        ++q;
+    if (q > lim)
+        return neg ? CPG_SCALAR_MIN : CPG_SCALAR_MAX;
+    return neg ? -(cpg_scalar)q : (cpg_scalar)q;
+}
+#endif
+
 cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scalar *r,
                              const cpg_scalar *target, size_t n)
 {
@@ -729,17 +755,22 @@ cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scal
         cpg_scalar *b = lwr->w + 2 * k;
         /* P = A^-1, so RLS can continue from the batch solution */
 #if defined(CPG_FIXED_POINT)
-        /* A (Q16.16) is inverted through its Schur complements, which are >=
-         * 1/p0, instead of det = a00 a11 - a01^2, which under- or overflows
-         * Q16.16; the inverse is written in the P format. */
-        /* A >= I/p0, so both complements are >= 1/p0; Q16.16 rounding of a01^2/a11
-         * can take them below (even to <= 0), hence the floor */
-        const cpg_scalar s0 = cpg_max(cpg_sub(a[0], cpg_mul(cpg_div(a[1], a[2]), a[1])), inv_p0);
-        const cpg_scalar r1 = cpg_div(a[1], a[0]);
-        const cpg_scalar s2 = cpg_max(cpg_sub(a[2], cpg_mul(r1, a[1])), inv_p0);
-        cpg_scalar i00 = cpg_div_shift(CPG_S(1.0), s0, LWR_P_FRAC);
-        cpg_scalar i11 = cpg_div_shift(CPG_S(1.0), s2, LWR_P_FRAC);
-        cpg_scalar i01 = cpg_neg(cpg_mul(r1, i11));
+        /* Cramer's rule on exact 64-bit products: det (Q32.32) and the
+         * numerators hold every bit of the Q16.16 sums, so nothing cancels.
+         * The Schur complements used before lost ~1e-3 of the small one to
+         * rounding a01^2 / a11, and w = P b then cancels terms ~100x the
+         * weight: 0.03-0.04 rad off the float64 solve on a walking knee.
+         * |a|, |b| < 2^31: each product < 2^62 and each difference < 2^63.
+         * det >= 1/p0^2 in exact arithmetic (A >= I/p0); rounded sums can
+         * take it lower, hence the floor. */
+        const int64_t a00 = a[0], a01 = a[1], a11 = a[2];
+        int64_t det = a00 * a11 - a01 * a01;
+        det = det > (int64_t)inv_p0 * inv_p0 ? det : (int64_t)inv_p0 * inv_p0;
+        cpg_scalar i00 = lwr_div_exact(a11, det, 16 + LWR_P_FRAC);
+        cpg_scalar i01 = lwr_div_exact(-a01, det, 16 + LWR_P_FRAC);
+        cpg_scalar i11 = lwr_div_exact(a00, det, 16 + LWR_P_FRAC);
+        const cpg_scalar w0 = lwr_div_exact(a11 * b[0] - a01 * b[1], det, 16);
+        const cpg_scalar w1 = lwr_div_exact(a00 * b[1] - a01 * b[0], det, 16);
         if (cpg_is_saturated(a[0]) || cpg_is_saturated(a[2]) || cpg_is_saturated(i00) ||
             cpg_is_saturated(i11))
             ++sat; /* a sum or the inverse left the range (very long data) */
@@ -748,10 +779,8 @@ cpg_status cpg_lwr_fit_batch(cpg_lwr *lwr, const cpg_scalar *phi, const cpg_scal
         det = cpg_max(det, cpg_mul(inv_p0, inv_p0)); /* det(A) >= 1/p0^2 */
         cpg_scalar i00 = cpg_div(a[2], det), i01 = cpg_neg(cpg_div(a[1], det));
         cpg_scalar i11 = cpg_div(a[0], det);
-#endif
         cpg_scalar w0 = cpg_add(lwr_mul_p(i00, b[0]), lwr_mul_p(i01, b[1]));
         cpg_scalar w1 = cpg_add(lwr_mul_p(i01, b[0]), lwr_mul_p(i11, b[1]));
-#if !defined(CPG_FIXED_POINT)
         /* keep P = A^-1 positive definite where rounding made det too small */
         const cpg_scalar lim = cpg_mul(CPG_S(0.999), cpg_sqrt(cpg_mul(i00, i11)));
         i01 = cpg_clamp(i01, cpg_neg(lim), lim);

@@ -51,6 +51,27 @@ def test_batch_matches_reference(kind, h):
     assert np.all(np.abs(lwr.weights - w_ref) <= tol)
 
 
+def test_batch_of_a_dense_walking_cycle_matches_reference():
+    """Two walking periods at 1 kHz (1,240 samples each) and the default kernels
+    (N 25, h 62.5): each kernel sees ~300 samples over a narrow arc, so its 2x2
+    system is ill-conditioned (cond ~200) and its weights (a knee's forcing term,
+    up to ~6 rad) are ~100x smaller than the terms of A^-1 b. Q16.16 used to
+    lose 0.0145 rad here in the solve (rounded Schur complements; 0.03-0.04 on
+    the bundled knee); the exact 64-bit solve leaves the sums' rounding and the
+    kernels' table error, 8e-4 rad measured. float32: 8e-5 measured (the
+    condition number times 1.2e-7 over ~300 terms, relative to weights ~8)."""
+    n_per = 1240
+    phi = np.mod(np.arange(2 * n_per) * (2 * np.pi / n_per), 2 * np.pi)
+    t = ref.harmonic_signal(phi / (2 * np.pi), 1.0, [(4.0, -2.5), (1.5, 1.0), (0.4, 0.3)])
+    h = 2.5 * N
+    lwr = cpg.Lwr(n_basis=N, h=h, p0=P0)
+    lwr.fit_batch(phi, np.ones(phi.size), t)
+    w_ref = ref.lwr_batch(phi, np.ones(phi.size), t, N, h, P0)
+    assert np.max(np.abs(w_ref)) > 4.0  # the walking scale this is about
+    tol = 5e-3 if cpg.IS_FIXED_POINT else 2e-4
+    assert np.max(np.abs(lwr.weights - w_ref)) <= tol
+
+
 def test_rls_matches_reference_and_batch():
     phi, r, t = _data(800, seed=1)
     lwr = cpg.Lwr(n_basis=N, h=H, p0=P0)
