@@ -88,7 +88,9 @@ extern "C"
                            ///< (the joint readings at t = 0 are the perturbed angles).
         double init_noise; ///< [rad]
         double torso_mass; ///< Table I: 1.0 (the text's "about 3 kg" suggests ~2) [kg].
-        double thigh_com;  ///< Thigh COM distance from the hip (not in Table I) [m].
+        double torso_inertia;    ///< Torso inertia about its centre, the hip; Table I: 4.33e-4
+                                 ///< [kg m^2].
+        double thigh_com;        ///< Thigh COM distance from the hip (not in Table I) [m].
         double foot_radius;      ///< [m]
         double friction;         ///< [-]
         double scale;            ///< Box2D world units per metre [-].

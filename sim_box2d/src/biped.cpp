@@ -56,6 +56,9 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
             "N s/m, all finite");
     if (!(p.m_torso > 0.0 && std::isfinite(p.m_torso)))
         throw std::invalid_argument("biped: torso_mass must be finite and > 0 kg");
+    // Box2D aborts on a degenerate inertia: Table I's x 1/40 .. x 2300
+    if (!(p.I_torso >= 1e-5 && p.I_torso <= 1.0))
+        throw std::invalid_argument("biped: torso_inertia must be in [1e-5, 1] kg m^2");
     if (!(p.c_thigh >= 0.0 && p.c_thigh <= p.l_thigh))
         throw std::invalid_argument("biped: thigh_com must be in [0, l_thigh] m");
     if (!p.ground_x.empty() &&

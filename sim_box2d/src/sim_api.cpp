@@ -113,6 +113,7 @@ extern "C"
         c.seed = 0;
         c.init_noise = 0.02;
         c.torso_mass = b.m_torso;
+        c.torso_inertia = b.I_torso;
         c.thigh_com = b.c_thigh;
         c.foot_radius = b.foot_radius;
         c.friction = b.friction;

@@ -43,7 +43,7 @@ BipedParams biped_params(const cpg_sim_config &c)
     p.I_thigh *= s * s * s * k;
     p.I_shank *= s * s * s * k;
     p.m_torso = c.torso_mass * k;
-    p.I_torso *= k;
+    p.I_torso = c.torso_inertia * k;
     p.c_thigh = c.thigh_com * s;
     p.foot_radius = c.foot_radius;
     p.friction = c.friction;

@@ -50,6 +50,8 @@ ADDED = ("external_impulses", "external_force_ticks")
 # libcpg otherwise unchanged, bit for bit), and the default ones against LEVEL_ON below
 ADDED_PARAMS = ("level_gain", "level_offset_max_rad")
 OFF = ["--level-gain", "0"]
+# settings added after both recordings, at their defaults (the same walk): left out of every hash
+ADDED_LATER = ("torso_inertia_kg_m2",)
 # case -> (log sha256, summary sha256) with the walking defaults' level_gain 0.3 (--paper: off)
 LEVEL_ON = {
     "default": ("d1cfd7914f95baae98f0c7e52c8fe02ae65c91618a369098a475d9578b4bd061",
@@ -76,6 +78,8 @@ def summary_hash(path, strip_added=True):
     for k in TIMING + ADDED:
         s.pop(k, None)
     s.get("model", {}).pop("file", None)
+    for k in ADDED_LATER:
+        s.get("params", {}).pop(k, None)
     if strip_added:
         for k in ADDED_PARAMS:
             s.get("params", {}).pop(k, None)

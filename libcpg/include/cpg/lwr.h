@@ -38,9 +38,9 @@
 /// positive definite; an RLS update whose result would saturate is skipped and
 /// the batch sums may saturate on very long data sets (both counted in
 /// n_saturated); the batch solves each kernel's 2x2 system from exact 64-bit
-/// products (on Cortex-M0 that links the 64-bit helpers: a host-side call). A window wider than CPG_LWR_MAX_WINDOW kernels (a width h
-/// small for its N) sums with saturation: eq (6) holds while the window's
-/// kernels times the largest |weight| stay below 32767 (2 n_half + 1 kernels).
+/// products (on Cortex-M0 that links the 64-bit helpers: a host-side call). A window wider than
+/// CPG_LWR_MAX_WINDOW kernels (a width h small for its N) sums with saturation: eq (6) holds while
+/// the window's kernels times the largest |weight| stay below 32767 (2 n_half + 1 kernels).
 #ifndef CPG_LWR_H
 #define CPG_LWR_H
 
