@@ -234,7 +234,7 @@ void cpg_lwr_reset(cpg_lwr *lwr)
 static inline cpg_scalar lwr_cos_dist(cpg_scalar cd_minus_1)
 {
 #if defined(CPG_FIXED_POINT)
-    return cd_minus_1 & (cd_minus_1 >> 31); /* min(x, 0), branch-free (>> as in scalar.h) */
+    return cd_minus_1 & (cd_minus_1 >> 31); /* min(x, 0) without a branch (>> as in scalar.h) */
 #else
     return cd_minus_1;
 #endif
