@@ -24,6 +24,8 @@ not fall. Writes OUT/results.txt.
 Usage: experiments/free_torso.py [--out DIR]  (~6 min on 2 cores)"""
 from __future__ import annotations
 
+import multiprocessing
+
 import common
 import numpy as np
 from cpg import sim, walks
@@ -84,7 +86,7 @@ def sprung_walk(job):
 
 def pooled(worker, base, variant, processes):
     jobs = [(dict(base, omega0=w0, K=k), variant) for w0, k in walks.GRID]
-    with walks.multiprocessing.get_context("fork").Pool(processes) as pool:
+    with multiprocessing.get_context("fork").Pool(processes) as pool:
         return pool.map(worker, jobs, chunksize=1)
 
 
