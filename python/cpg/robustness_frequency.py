@@ -24,7 +24,9 @@ still walking at half the nominal speed). Rows, one set of options for all:
    point within 1 %, within 10 % of 7.874, <= 15 steps to 5 % at K 0.5), true posture
    +-50 mrad over 50 seeds (no fall, spread <= 1 %), a 600 s walk (no fall, final omega
    within 1 % of the 60 s walk's);
-5. free torso (``torso='free'``): the 9 grid walks last 60 s;
+5. free torso (``torso='free'``): the 9 grid walks last 60 s; beside it, not a target, the
+   smallest change that walks (experiments/free_torso.py): a boom that holds the pitch
+   through a spring of ``BOOM_SPRING`` (N m/rad, N m s/rad) instead of rigidly;
 6. disturbances: pushes of +-3 N s at 8 phases of the left leg's CPG (after PUSH_TIME_S),
    slopes of +-3 deg and a 1 cm step down (from ``cpg.robustness.TERRAIN_AT_M``) survived;
    the largest survived of each ladder is reported beside it.
@@ -77,6 +79,7 @@ SLOPE_DEG = 3.0
 SLOPE_LADDER_DEG = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0)
 STEP_DOWN_M = -0.01
 STEP_LADDER_M = (-0.005, -0.01, -0.02, -0.03, -0.05)
+BOOM_SPRING = (20.0, 0.1)    #: free torso's smallest change: boom pitch spring [N m/rad, N m s/rad]
 
 
 def _cycle_csv(path: Path, period_s: float, hip_gain: float, knee_gain: float,
@@ -161,6 +164,8 @@ def plan(base: Dict[str, Any], models: Sequence[Tuple[str, Path]]) -> List[Dict[
     for w0, k in walks.GRID:
         add(("grid", w0, k), omega0=w0, K=k)
         add(("free", w0, k), omega0=w0, K=k, torso="free")
+        add(("boom", w0, k), omega0=w0, K=k, torso="free", boom_stiffness=BOOM_SPRING[0],
+            boom_damping=BOOM_SPRING[1])
     for seed in range(1, POSTURE_SEEDS + 1):
         add(("posture", seed), seed=seed, init_noise=POSTURE_NOISE_RAD)
     add(("long",), LONG_S)
@@ -193,8 +198,10 @@ def rows(res: Dict[Tuple[Any, ...], Dict[str, Any]]) -> List[Dict[str, Any]]:
     """The target rows: target group, condition, measured text, pass."""
     out: List[Dict[str, Any]] = []
 
-    def row(group: str, cond: str, ok: bool, detail: str) -> None:
-        out.append({"target": group, "condition": cond, "pass": bool(ok), "detail": detail})
+    def row(group: str, cond: str, ok: bool, detail: str, info: bool = False) -> None:
+        """info: a measurement beside the targets (shown as INFO, not counted)."""
+        out.append({"target": group, "condition": cond, "pass": bool(ok), "detail": detail,
+                    "info": info})
 
     def walk_ok(m: Dict[str, Any]) -> bool:
         return not m["fell"] and bool(m.get("survived", True))
@@ -237,6 +244,12 @@ def rows(res: Dict[Tuple[Any, ...], Dict[str, Any]]) -> List[Dict[str, Any]]:
             t = [m["fall_time_s"] for m in ms if m["fell"]]
             row(group, "9 walks last 60 s", fell == 0, "%d/9 fell%s" % (
                 fell, " (at %.1f-%.1f s)" % (min(t), max(t)) if t else ""))
+            bs = [res[k] for k in sorted(k for k in res if k[0] == "boom")]
+            f = [m["omega_final_rad_s"] for m in bs if not m["fell"]]
+            row(group, "smallest change: boom spring %g N m/rad, %g N m s/rad" % BOOM_SPRING,
+                all(not m["fell"] for m in bs), "%d/9 fell%s" % (
+                    sum(m["fell"] for m in bs),
+                    ", final omega %.2f-%.2f rad/s" % (min(f), max(f)) if f else ""), info=True)
             continue
         row(group, "9 walks, no fall", fell == 0, "%d/9 fell" % fell)
         f = np.array([m["omega_final_rad_s"] for m in ms if not m["fell"]])
@@ -331,14 +344,22 @@ def run(network: str, processes: Optional[int] = None, model: Optional[Path] = N
             "walks_measured": [{"key": list(k), **m} for k, m in res.items()]}
 
 
+def _label(r: Dict[str, Any], fail: str = "FAIL") -> str:
+    return "INFO" if r.get("info") else ("PASS" if r["pass"] else fail)
+
+
+def _targets(rows_: Sequence[Dict[str, Any]]) -> List[Dict[str, Any]]:
+    """The rows that are targets (not INFO)."""
+    return [r for r in rows_ if not r.get("info")]
+
+
 def format_rows(out: Dict[str, Any]) -> str:
     lines = ["frequency targets (issue 12), network %s (%s), %d walks, %.0f s wall" % (
         out["network"], json.dumps(out["options"]), out["walks"], out["wall_s"])]
     for r in out["rows"]:
-        lines.append("%-4s %-16s %-30s %s" % ("PASS" if r["pass"] else "FAIL", r["target"],
-                                            r["condition"], r["detail"]))
-    n = sum(not r["pass"] for r in out["rows"])
-    lines.append("%d of %d rows pass" % (len(out["rows"]) - n, len(out["rows"])))
+        lines.append("%-4s %-16s %-30s %s" % (_label(r), r["target"], r["condition"], r["detail"]))
+    t = _targets(out["rows"])
+    lines.append("%d of %d rows pass" % (sum(r["pass"] for r in t), len(t)))
     return "\n".join(lines)
 
 
@@ -350,11 +371,12 @@ def compare(outs: Sequence[Dict[str, Any]], names: Sequence[str]) -> str:
     keyed = [{(r["target"], r["condition"]): r for r in o["rows"]} for o in outs]
     for r in outs[0]["rows"]:
         k = (r["target"], r["condition"])
-        cells = ["%s %s" % ("PASS" if c[k]["pass"] else "**FAIL**", c[k]["detail"]) if k in c else "-"
+        cells = ["%s %s" % (_label(c[k], "**FAIL**"), c[k]["detail"]) if k in c else "-"
                  for c in keyed]
         lines.append("| %s | %s | %s |" % (k[0], k[1], " | ".join(cells)))
     lines.append("| | rows passed | " + " | ".join(
-        "%d / %d" % (sum(r["pass"] for r in o["rows"]), len(o["rows"])) for o in outs) + " |")
+        "%d / %d" % (sum(r["pass"] for r in _targets(o["rows"])), len(_targets(o["rows"])))
+        for o in outs) + " |")
     return "\n".join(lines)
 
 
@@ -387,7 +409,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     if a.out is not None:
         a.out.mkdir(parents=True, exist_ok=True)
         (a.out / "results.json").write_text(json.dumps(out, indent=None, default=float) + "\n")
-    return 0 if all(r["pass"] for r in out["rows"]) else 1
+    return 0 if all(r["pass"] for r in _targets(out["rows"])) else 1
 
 
 if __name__ == "__main__":

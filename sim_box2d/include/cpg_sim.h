@@ -90,6 +90,8 @@ extern "C"
         double torso_mass; ///< Table I: 1.0 (the text's "about 3 kg" suggests ~2) [kg].
         double torso_inertia;    ///< Torso inertia about its centre, the hip; Table I: 4.33e-4
                                  ///< [kg m^2].
+        double boom_stiffness;   ///< Free torso: the boom's pitch spring (0: none) [N m/rad].
+        double boom_damping;     ///< Free torso: the boom's pitch damper (0: none) [N m s/rad].
         double thigh_com;        ///< Thigh COM distance from the hip (not in Table I) [m].
         double foot_radius;      ///< [m]
         double friction;         ///< [-]

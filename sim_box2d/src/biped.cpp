@@ -59,6 +59,9 @@ Biped::Biped(const BipedParams &p, double hip_q, double knee_q) : p_(p)
     // Box2D aborts on a degenerate inertia: Table I's x 1/40 .. x 2300
     if (!(p.I_torso >= 1e-5 && p.I_torso <= 1.0))
         throw std::invalid_argument("biped: torso_inertia must be in [1e-5, 1] kg m^2");
+    if (!(p.boom_k >= 0.0 && p.boom_k <= 1e4 && p.boom_d >= 0.0 && p.boom_d <= 10.0))
+        throw std::invalid_argument("biped: boom_stiffness must be in [0, 1e4] N m/rad and "
+                                    "boom_damping in [0, 10] N m s/rad");
     if (!(p.c_thigh >= 0.0 && p.c_thigh <= p.l_thigh))
         throw std::invalid_argument("biped: thigh_com must be in [0, l_thigh] m");
     if (!p.ground_x.empty() &&
@@ -273,6 +276,16 @@ void Biped::apply_forces()
     }
 }
 
+// Box2D clears applied torques after every Step: the boom's goes in before each one, from the
+// torso's state then.
+void Biped::apply_boom()
+{
+    if (p_.torso_locked || (p_.boom_k == 0.0 && p_.boom_d == 0.0))
+        return;
+    const double t = -(p_.boom_k * torso_->GetAngle() + p_.boom_d * torso_->GetAngularVelocity());
+    torso_->ApplyTorque(static_cast<float>(t * p_.scale * p_.scale), true);
+}
+
 void Biped::step()
 {
     const double S2 = p_.scale * p_.scale;
@@ -297,6 +310,7 @@ void Biped::step()
     if (p_.substeps == 1 && !p_.penalty)
     {
         apply_forces();
+        apply_boom();
         world_->Step(static_cast<float>(p_.dt), p_.velocity_iterations, p_.position_iterations);
         forces_.clear();
         return;
@@ -317,6 +331,7 @@ void Biped::step()
         if (p_.penalty)
             apply_ground_forces();
         apply_forces();
+        apply_boom();
         world_->Step(h, p_.velocity_iterations, p_.position_iterations);
     }
     forces_.clear();

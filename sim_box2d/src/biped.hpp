@@ -37,13 +37,16 @@ struct BipedParams
     double m_torso = 1.0, m_thigh = 0.43, m_shank = 0.05;           ///< Table I [kg]
     double l_torso = 0.01, l_thigh = 0.2, l_shank = 0.2;            ///< Table I [m]
     double I_torso = 4.33e-4, I_thigh = 4.29e-4, I_shank = 1.75e-4; ///< about the COM [kg m^2]
-    double c_thigh = 0.1, c_shank = 0.1;       ///< COM distance from the proximal joint [m]
-    double foot_radius = 0.01;                 ///< [m]; the foot bottom is l_shank from the knee
-    double friction = 1.0;                     ///< Coulomb coefficient, foot and ground [-]
-    double restitution = 0.0;                  ///< [-]
-    double gravity = 9.81;                     ///< [m/s^2]
-    double scale = 10.0;                       ///< Box2D world units per metre [-]
-    bool torso_locked = true;                  ///< Boom holds the torso pitch (x, y free).
+    double c_thigh = 0.1, c_shank = 0.1; ///< COM distance from the proximal joint [m]
+    double foot_radius = 0.01;           ///< [m]; the foot bottom is l_shank from the knee
+    double friction = 1.0;               ///< Coulomb coefficient, foot and ground [-]
+    double restitution = 0.0;            ///< [-]
+    double gravity = 9.81;               ///< [m/s^2]
+    double scale = 10.0;                 ///< Box2D world units per metre [-]
+    bool torso_locked = true;            ///< Boom holds the torso pitch (x, y free).
+    /// Free torso: the boom's pitch spring-damper, -(k theta + d theta'), applied before every
+    /// Box2D step (0, 0: none) [N m/rad], [N m s/rad].
+    double boom_k = 0.0, boom_d = 0.0;
     double hip_lower = -2.0, hip_upper = 2.0;  ///< hip limits, robot q [rad]
     double knee_lower = 0.0, knee_upper = 2.6; ///< knee limits: no hyperextension [rad]
     bool use_motors = true;                    ///< true: joint motors; false: ApplyTorque pairs
@@ -180,6 +183,7 @@ class Biped
     std::vector<Force> forces_; ///< applied during the next step()
     void apply_ground_forces();
     void apply_forces();
+    void apply_boom();
 };
 
 } // namespace cpgsim

@@ -114,6 +114,8 @@ extern "C"
         c.init_noise = 0.02;
         c.torso_mass = b.m_torso;
         c.torso_inertia = b.I_torso;
+        c.boom_stiffness = b.boom_k;
+        c.boom_damping = b.boom_d;
         c.thigh_com = b.c_thigh;
         c.foot_radius = b.foot_radius;
         c.friction = b.friction;

@@ -44,6 +44,8 @@ BipedParams biped_params(const cpg_sim_config &c)
     p.I_shank *= s * s * s * k;
     p.m_torso = c.torso_mass * k;
     p.I_torso = c.torso_inertia * k;
+    p.boom_k = c.boom_stiffness;
+    p.boom_d = c.boom_damping;
     p.c_thigh = c.thigh_com * s;
     p.foot_radius = c.foot_radius;
     p.friction = c.friction;

@@ -57,6 +57,7 @@ def test_rows_pass_and_fail_on_hand_made_results():
     for w0, k in walks.GRID:
         res[("grid", w0, k)] = _walk(8.0)
         res[("free", w0, k)] = _walk(float("nan"), fell=True)
+        res[("boom", w0, k)] = _walk(8.1, fell=(w0, k) == walks.GRID[-1])
     for seed in range(1, 4):
         res[("posture", seed)] = _walk(8.0)
     for k in range(rf.PUSH_PHASES):
@@ -77,6 +78,14 @@ def test_rows_pass_and_fail_on_hand_made_results():
     assert not rows[("2 robot", "torso mass x 1.5")]["pass"]
     assert not rows[("3 demonstration", "limp")]["pass"] and rows[("3 demonstration", "clean")]["pass"]
     assert not rows[("5 free torso", "9 walks last 60 s")]["pass"]
+    # the boom spring beside target 5 is a measurement, shown but not counted
+    boom = rows[("5 free torso", "smallest change: boom spring 20 N m/rad, 0.1 N m s/rad")]
+    assert boom["info"] and not boom["pass"] and boom["detail"].startswith("1/9 fell")
+    targets = [r for r in rows.values() if not r["info"]]
+    text = rf.format_rows({"network": "x", "options": {}, "walks": 0, "wall_s": 0.0,
+                           "rows": list(rows.values())})
+    assert "INFO 5 free torso" in text
+    assert text.endswith("%d of %d rows pass" % (sum(r["pass"] for r in targets), len(targets)))
     assert rows[("4 600 s walk", "stays put")]["pass"]
     fwd = rows[("6 push", "forward 3 N s at phase 0.00")]
     assert not fwd["pass"] and "largest survived 2.0 N s" in fwd["detail"]

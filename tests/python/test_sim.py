@@ -164,7 +164,8 @@ def test_bad_options_raise():
 
 
 @pytest.mark.parametrize("option, value", [("K", 2.0), ("omega0", -1.0), ("tau_max", 0.0),
-                                           ("thigh_com", 0.5), ("torso_inertia", 0.0), ("dt", 0.1)])
+                                           ("thigh_com", 0.5), ("torso_inertia", 0.0), ("boom_damping", 11.0),
+                                           ("dt", 0.1)])
 def test_out_of_range_option_is_named(option, value):
     with pytest.raises(ValueError, match=option):
         sim.Sim(model=MODEL, **{option: value})
@@ -245,7 +246,8 @@ _FLOAT_OPTIONS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee
                   "phase_error_max", "level_gain", "level_offset_max",
                   "tau_max",
                   "refractory_s", "startup_duration", "startup_knee_lift", "startup_timeout",
-                  "init_hip", "init_knee", "init_noise", "torso_mass", "torso_inertia", "thigh_com",
+                  "init_hip", "init_knee", "init_noise", "torso_mass", "torso_inertia", "boom_stiffness",
+                  "boom_damping", "thigh_com",
                   "foot_radius", "friction", "scale", "dt", "fall_hip_height")
 _EXTREMES = st.sampled_from([0.0, -1.0, 1e-9, 1e-4, 0.02, 0.099, 0.5, 2.0, 7.0, 100.0, 1e9, 1e30,
                              -1e30, float("nan"), float("inf")])
