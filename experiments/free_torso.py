@@ -16,12 +16,13 @@ support and flight share it between the hips), or a share alpha of the net torqu
 Measures whether holding the torso keeps the gait.
 
 Part 3, the smallest change to the robot: a boom that holds the pitch through a torsional
-spring-damper (Kb [N m/rad], Db [N m s/rad]) instead of rigidly, as a force couple on the
-torso each tick (sim.Sim.apply_force); libcpg and its defaults unchanged.
+spring-damper (Kb [N m/rad], Db [N m s/rad]) instead of rigidly (the sim's --boom-stiffness
+and --boom-damping); libcpg and its defaults unchanged. cpg.robustness_frequency shows the
+smallest one that walks all 9 (its BOOM_SPRING) beside target 5.
 
 One line per variant: falls and when, why the first fell, final omegas of the walks that did
 not fall. Writes OUT/results.txt.
-Usage: experiments/free_torso.py [--out DIR]  (~6 min on 2 cores)"""
+Usage: experiments/free_torso.py [--out DIR]  (~3 min on 2 cores)"""
 from __future__ import annotations
 
 import multiprocessing
@@ -43,7 +44,6 @@ BALANCE = tuple(("Kt %g Dt %g alpha %g, I x %g" % b, b) for b in (
 SPRINGS = tuple(("boom spring Kb %g Db %g" % b, b) for b in (
     (5.0, 0.1), (7.0, 0.1), (10.0, 0.1), (15.0, 0.1), (20.0, 0.1), (30.0, 0.1), (50.0, 0.1),
     (100.0, 0.1), (30.0, 0.02), (30.0, 0.3), (30.0, 0.6)))
-COUPLE_ARM_M = 0.1  #: half the distance between the couple's two vertical forces [m]
 DURATION_S = 60.0
 
 
@@ -65,21 +65,6 @@ def balanced_walk(job):
             tau[0] += extra / 2
             tau[2] += extra / 2
         if not s.step_torques(np.clip(tau, -TAU_MAX_NM, TAU_MAX_NM)):
-            break
-    return s.summary()
-
-
-def sprung_walk(job):
-    """One grid walk with the boom's pitch spring (a pool worker runs it)."""
-    opts, (kb, db) = job
-    s = sim.Sim(log=False, torso="free", **opts)
-    for _ in range(int(DURATION_S * 1000)):
-        st = s.full_state()
-        torque = -(kb * st["body"][0, 2] + db * st["body"][0, 5])  # [N m], + pitches back
-        f = torque / (2.0 * COUPLE_ARM_M)
-        s.apply_force("torso", (0.0, f), point=(COUPLE_ARM_M, 0.0))
-        s.apply_force("torso", (0.0, -f), point=(-COUPLE_ARM_M, 0.0))
-        if not s.step(1):
             break
     return s.summary()
 
@@ -117,8 +102,12 @@ def main() -> None:
         for name, b in BALANCE:
             line("defaults", name, pooled(balanced_walk, base, b, a.processes))
         print("part 3: the boom holds the pitch through a spring (libcpg unchanged)")
-        for name, b in SPRINGS:
-            line("defaults", name, pooled(sprung_walk, base, b, a.processes))
+        line("defaults", "rigid boom (torso locked)",
+             [r.summary for r in walks.grid(base, DURATION_S, a.processes)])
+        for name, (kb, db) in SPRINGS:
+            runs = walks.grid(dict(base, torso="free", boom_stiffness=kb, boom_damping=db),
+                              DURATION_S, a.processes)
+            line("defaults", name, [r.summary for r in runs])
 
 
 if __name__ == "__main__":
