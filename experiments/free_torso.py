@@ -28,7 +28,6 @@ from __future__ import annotations
 import multiprocessing
 
 import common
-import numpy as np
 from cpg import sim, walks
 
 I_TABLE_I = 4.33e-4  #: Table I's torso inertia [kg m^2]
@@ -64,7 +63,7 @@ def balanced_walk(job):
         else:
             tau[0] += extra / 2
             tau[2] += extra / 2
-        if not s.step_torques(np.clip(tau, -TAU_MAX_NM, TAU_MAX_NM)):
+        if not s.step_torques(tau):  # clamped to +-tau_max by the plant
             break
     return s.summary()
 

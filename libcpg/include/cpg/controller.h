@@ -294,7 +294,7 @@ CPG_API cpg_status cpg_controller_tick_us(cpg_controller *ctl, const cpg_sensors
 CPG_API cpg_status cpg_controller_tick_ts(cpg_controller *ctl, const cpg_sensors *sensors,
                                           cpg_tstep ts, cpg_output *out);
 /// Replace the learned weights of one joint type (2 n_basis values, each
-/// within +-CPG_VALUE_MAX) [rad]; on error nothing changes.
+/// within +-CPG_LWR_WEIGHT_MAX) [rad]; on error nothing changes.
 /// @return CPG_OK, CPG_ERR_ARG, CPG_ERR_STORAGE, CPG_ERR_NUMERIC, CPG_ERR_STATE
 ///         (the controller reads its weights in place, weights_in_place).
 CPG_API cpg_status cpg_controller_set_weights(cpg_controller *ctl, int type, const cpg_scalar *w,
