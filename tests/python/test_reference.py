@@ -69,7 +69,9 @@ def test_batch_of_a_dense_walking_cycle_matches_reference():
     w_ref = ref.lwr_batch(phi, np.ones(phi.size), t, N, h, P0)
     assert np.max(np.abs(w_ref)) > 4.0  # the walking scale this is about
     tol = 5e-3 if cpg.IS_FIXED_POINT else 2e-4
-    assert np.max(np.abs(lwr.weights - w_ref)) <= tol
+    err = float(np.max(np.abs(lwr.weights - w_ref)))
+    print("max |w_batch - w_float64| = %.2g rad (weights up to %.1f rad)" % (err, np.max(np.abs(w_ref))))
+    assert err <= tol
 
 
 def test_rls_matches_reference_and_batch():
