@@ -64,7 +64,7 @@ foreach(_e IN LISTS _fw_source_opt)
     PROPERTIES COMPILE_OPTIONS "${_opt}")
 endforeach()
 
-# extra arguments: more compile definitions of the image (e.g. FW_PHASE_COUPLING=8.0)
+# extra arguments: more compile definitions of the image (e.g. FW_PAPER=1)
 function(cpg_fw_image name n_basis learn)
   add_executable(${name} main.c hal_replay.c mps2/startup.c)
   set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
@@ -91,10 +91,10 @@ cpg_fw_image(cpg_fw 25 0)
 cpg_fw_image(cpg_fw_n50 50 0)
 # the images run the walking defaults (phase coupling k_c = 8 /s, main.c); this one the
 # paper's reset-only network (bench_firmware.sh)
-cpg_fw_image(cpg_fw_paper 25 0 FW_PHASE_COUPLING=0.0)
+cpg_fw_image(cpg_fw_paper 25 0 FW_PAPER=1)
 if(CPG_ONLINE_LEARNING)
   cpg_fw_image(cpg_fw_n25_learn 25 1)
-  cpg_fw_image(cpg_fw_n25_learn_paper 25 1 FW_PHASE_COUPLING=0.0)
+  cpg_fw_image(cpg_fw_n25_learn_paper 25 1 FW_PAPER=1)
   cpg_fw_image(cpg_fw_n50_learn 50 1)
 endif()
 

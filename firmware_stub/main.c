@@ -13,11 +13,16 @@
  * of known length converts counts to instructions. The figures are
  * instructions, not cycles (QEMU does not model pipeline timing or wait states).
  *
- * Build options (CMake sets them): FW_N_BASIS (25), FW_LEARN (0: runtime only,
- * 1: on-line RLS learning, the controller default learn_every 4: one joint per tick),
- * FW_PHASE_COUPLING (k_c of the phase coupling [1/s]; default 8, the sim's walking defaults; 0:
- * off, the paper's reset-only network), FW_SYSCLK_HZ (SysTick clock of the board). With FW_HOST the
- * same loop runs on the host without SysTick, for comparisons. */
+ * Start-up: the learning images run cpg_controller_init on the def of
+ * fw_def.h; the runtime images restore the controller that init makes on the
+ * host (cpg_controller_restore of a const image in flash, data/fw_image*.h,
+ * tools/gen_image.c), so that neither init nor its validation is linked.
+ *
+ * Build options (CMake sets them): FW_N_BASIS, FW_LEARN and FW_PAPER (fw_def.h),
+ * FW_INIT (1: a runtime image initialises as the learning images do, the host
+ * check that an image restores what init makes), FW_SYSCLK_HZ (SysTick clock
+ * of the board). With FW_HOST the same loop runs on the host without SysTick,
+ * for comparisons. */
 #include "hal.h"
 
 #include "cpg/cpg.h"
@@ -31,38 +36,47 @@
 #define FW_LOOP_ASM "1: subs %0, %0, #1\n\tbne 1b"
 #endif
 
-#ifndef FW_N_BASIS
-#define FW_N_BASIS 25
-#endif
-#ifndef FW_LEARN
-#define FW_LEARN 0
-#endif
-#ifndef FW_PHASE_COUPLING
-#define FW_PHASE_COUPLING 8.0 /* the walking defaults (sim_box2d cpg_sim_default_config) */
+#include "fw_def.h"
+
+#ifndef FW_INIT
+#define FW_INIT FW_LEARN
 #endif
 #ifndef FW_SYSCLK_HZ
 #define FW_SYSCLK_HZ 25000000u
 #endif
 #define FW_TICK_HZ 1000u
 
-/* the learned model (python -m cpg export-header), one header per kernel count */
-#if FW_N_BASIS == 25
-#include "fw_model25.h"
-#define fw_model_apply fw_model25_apply
-#elif FW_N_BASIS == 50
-#include "fw_model50.h"
-#define fw_model_apply fw_model50_apply
+/* the controller images (tools/gen_image.c), one per runtime configuration */
+#if !FW_INIT
+#if FW_LEARN
+#error "an image reads its weights in place: the learning images initialise (FW_INIT 1)"
+#elif FW_N_BASIS == 25 && FW_PAPER
+#include "fw_image25_paper.h"
+#define fw_image fw_image25_paper
+#elif FW_N_BASIS == 25
+#include "fw_image25.h"
+#define fw_image fw_image25
+#elif FW_N_BASIS == 50 && !FW_PAPER
+#include "fw_image50.h"
+#define fw_image fw_image50
 #else
-#error "FW_N_BASIS must be 25 or 50 (data/fw_model25.h, data/fw_model50.h)"
+#error "no controller image for this configuration (tools/gen_data.sh)"
+#endif
 #endif
 
 static cpg_controller fw_ctl;
-/* the runtime images read the weights in place (const, in flash): storage
- * holds only the centre tables; learning needs the weights in RAM */
+/* learning needs the weights in RAM; a runtime image initialised here reads
+ * them in place (const, in flash) and keeps only the centre tables in
+ * storage; a restored image has its tables in flash too */
 #if FW_LEARN
 static cpg_scalar fw_storage[CPG_CONTROLLER_STORAGE_LEN(FW_N_BASIS, 1)];
-#else
+#elif FW_INIT
 static cpg_scalar fw_storage[CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(FW_N_BASIS)];
+#endif
+#if FW_INIT
+#define FW_STORAGE_BYTES ((uint32_t)sizeof fw_storage)
+#else
+#define FW_STORAGE_BYTES 0u
 #endif
 static volatile bool fw_done;
 /* the 1 kHz tick's period, converted once: exact in both builds (a Q16.16
@@ -138,19 +152,16 @@ static uint32_t fw_elapsed(uint32_t c0, uint32_t c1)
 
 static int fw_init(void)
 {
-    cpg_controller_def def = cpg_controller_default_def();
-    /* kernels, DMP gains and weights as learned (copied by init, or read in
-     * place by a runtime image) */
-    const cpg_status sm = fw_model_apply(&def);
-    if (sm != CPG_OK)
-        return (int)sm;
-    def.lwr.learn = FW_LEARN != 0;
-    def.weights_in_place = FW_LEARN == 0;
-    def.phase_coupling = CPG_S(FW_PHASE_COUPLING);
     fw_tick_period = cpg_tstep_from_us(FW_TICK_US);
+#if FW_INIT
+    const cpg_controller_def def = fw_def();
     FW_STACK_BEGIN(FW_STACK_WINDOW);
     const cpg_status s =
         cpg_controller_init(&fw_ctl, &def, fw_storage, sizeof fw_storage / sizeof fw_storage[0]);
+#else
+    FW_STACK_BEGIN(FW_STACK_WINDOW);
+    const cpg_status s = cpg_controller_restore(&fw_ctl, &fw_image);
+#endif
     fw_stack_init = FW_STACK_END(FW_STACK_WINDOW);
     return (int)s;
 }
@@ -217,7 +228,7 @@ int main(void)
     hal_init();
     const int st = fw_init();
     uint32_t info[4] = {FW_N_BASIS, FW_LEARN, (uint32_t)cpg_is_fixed_point(),
-                        (uint32_t)sizeof(cpg_controller) + (uint32_t)sizeof fw_storage};
+                        (uint32_t)sizeof(cpg_controller) + FW_STORAGE_BYTES};
     hal_log_values("MODEL n_basis learn fixed ram_bytes", info, 4);
     if (st != 0)
     {

@@ -40,11 +40,12 @@ for v in float q16; do
     -DCPG_BUILD_TESTS=OFF -DCPG_BUILD_SIM=OFF -DCPG_BUILD_BENCH=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null
   cmake --build $B/host-$v --target cpg -j2 >/dev/null
   def=""; [ $v = q16 ] && def=-DCPG_FIXED_POINT
-  # l0, l1: the images' walking defaults (coupling k_c 8); l1p: learning, the paper's k_c 0
-  for cfg in l0:0:8.0 l1:1:8.0 l1p:1:0.0; do
-    IFS=: read -r tag learn kc <<<"$cfg"
+  # l0, l1: the images' walking defaults (coupling k_c 8); l1p: learning, the paper's k_c 0;
+  # l0i: the runtime loop initialised on the MCU instead of restoring the image (FW_INIT)
+  for cfg in l0:0:0:0 l0i:0:0:1 l1:1:0:1 l1p:1:1:1; do
+    IFS=: read -r tag learn paper init <<<"$cfg"
     cc -std=c99 -O2 -ffp-contract=off $def -DFW_HOST -DFW_N_BASIS=25 -DFW_LEARN=$learn \
-      -DFW_PHASE_COUPLING=$kc -Ifirmware_stub -Ifirmware_stub/data -Ilibcpg/include firmware_stub/main.c \
+      -DFW_PAPER=$paper -DFW_INIT=$init -Ifirmware_stub -Ifirmware_stub/data -Ilibcpg/include firmware_stub/main.c \
       firmware_stub/hal_replay.c $B/host-$v/libcpg/libcpg.a -lm -o $B/host-$v/fw_host_$tag
     $B/host-$v/fw_host_$tag > $B/host-$v/replay_$tag.log
   done
@@ -68,6 +69,22 @@ cmake --build $B/m0 -j2 >/dev/null
 cmake --build $B/m4-runtime -j2 --target cpg_fw >/dev/null
 
 fail=0
+echo "== firmware: the controller images (data/fw_image*.h) are those tools/gen_images.sh prints,"
+echo "   and restoring one ticks as the controller init makes (host, both builds, bit for bit)"
+mkdir -p $B/images
+bash firmware_stub/tools/gen_images.sh $B/images
+for f in $B/images/*.h; do
+  if diff -q "$f" "firmware_stub/data/$(basename "$f")" > /dev/null; then
+    echo "$(basename "$f"): as generated"
+  else
+    echo "$(basename "$f") differs from what gen_images.sh prints: run firmware_stub/tools/gen_data.sh"; fail=1
+  fi
+done
+for v in float q16; do
+  echo -n "host $v, image restored vs init: "
+  "$PY" firmware_stub/tools/compare.py exact $B/host-$v/replay_l0.log $B/host-$v/replay_l0i.log || fail=1
+done
+
 echo "== firmware: compare.py refuses NaN, inf, missing/extra lines, empty logs; figures.py gates fail above a limit"
 "$PY" firmware_stub/tools/test_compare.py || fail=1
 "$PY" firmware_stub/tools/test_figures.py || fail=1

@@ -128,7 +128,8 @@ def markdown(path, cycles_path):
         e_s = f"~{e[0]:,} cycles, {e[1]} of a 1 ms tick" if e else ""
         print(f"| {what} | {v:,}{unit_s} | {target:,} | {ci:,} | {verdict} | {e_s} |")
     print()
-    print("Painted stack per image [B] (init / most of one tick): " + "; ".join(
+    print("Painted stack per image [B] (start-up: init, restore in a runtime image / most of one "
+          "tick): " + "; ".join(
         f"{k.replace('_', ' ')} {v['stack_init']:,} / {v['stack_tick']:,}"
         for k, v in sorted(fig["images"].items())))
     return 0

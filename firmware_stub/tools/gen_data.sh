@@ -20,3 +20,4 @@ done
 cc -std=c99 -O2 -ffp-contract=off -Ilibcpg/include -Ifirmware_stub/data \
   firmware_stub/tools/gen_replay.c libcpg/src/*.c -lm -o "$T/gen_replay"
 "$T/gen_replay" firmware_stub/data/fw_replay.h
+bash firmware_stub/tools/gen_images.sh firmware_stub/data

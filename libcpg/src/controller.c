@@ -395,6 +395,29 @@ void cpg_controller_reset(cpg_controller *ctl)
     ctl->mode = ctl->def.startup_duration > CPG_S(0.0) ? CPG_MODE_STARTUP : CPG_MODE_WALK;
 }
 
+cpg_status cpg_controller_restore(cpg_controller *ctl, const cpg_controller *image)
+{
+    CPG_CHECK(ctl != NULL && image != NULL, CPG_ERR_ARG);
+    /* the shape init gives a controller reading its weights in place: checked,
+     * because a wrong pointer here would be read by every tick */
+    const cpg_lwr *const hip = &image->lwr[CPG_TYPE_HIP];
+    const int n = hip->n_basis;
+    bool ok = image->def.weights_in_place && !image->def.learn && n >= 2 &&
+              n <= CPG_LWR_MAX_BASIS && hip->cos_c != NULL && hip->sin_c == hip->cos_c + n &&
+              (image->mode == CPG_MODE_STARTUP || image->mode == CPG_MODE_WALK);
+    for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+    {
+        const cpg_lwr *const l = &image->lwr[t];
+        ok = ok && l->n_basis == n && l->w != NULL && l->P == NULL && l->cos_c == hip->cos_c &&
+             l->sin_c == hip->sin_c && l->n_half >= 0 && 2 * l->n_half + 1 <= CPG_LWR_MAX_WINDOW;
+    }
+    CPG_CHECK(ok, CPG_ERR_ARG);
+    *ctl = *image;
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j) /* the image's own pointers are not used */
+        ctl->dmp[j].lwr = &ctl->lwr[type_of(j)];
+    return CPG_OK;
+}
+
 static cpg_status controller_check_sensors(const cpg_controller *ctl, const cpg_sensors *in,
                                            cpg_tstep ts)
 {

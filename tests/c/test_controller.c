@@ -1497,6 +1497,99 @@ static int test_controller_weights_in_place(void)
     return 0;
 }
 
+/* cpg_controller_restore: a copy of an in-place controller just after init
+ * (the image a firmware keeps in flash) restored into another gives the
+ * outputs of the init'ed one bit for bit, its DMPs on its own regressors (not
+ * the image's);
+ * restored from a running controller it continues as that one (a
+ * checkpoint); an image of any other shape is refused with the target
+ * byte for byte unchanged. */
+static cpg_scalar rs_storage[CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(NB)];
+static int test_controller_restore(void)
+{
+    CPG_ENSURE_OK(fit_weights());
+    cpg_controller_def d = walk_def(false);
+    d.startup_duration = S(0.3);
+    d.weights_in_place = true;
+    static cpg_controller a, image, c;
+    CPG_ENSURE_OK(cpg_controller_init(&a, &d, rs_storage, CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(NB)));
+    image = a;
+    memset(&c, 0x5a, sizeof c);
+    CPG_ENSURE_OK(cpg_controller_restore(&c, &image));
+    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        CPG_ENSURE(c.dmp[j].lwr == &c.lwr[j == CPG_JOINT_L_HIP || j == CPG_JOINT_R_HIP ? 0 : 1]);
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output oa, oc;
+    for (long i = 0; i < 4000; ++i)
+    {
+        contacts(i + (i / 1000) * 13, in.contact);
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+            in.q[j] = S(0.3 * sin(0.013 * (double)i + j));
+        CPG_ENSURE_OK(cpg_controller_tick(&a, &in, S(DT), &oa));
+        CPG_ENSURE_OK(cpg_controller_tick(&c, &in, S(DT), &oc));
+        CPG_ENSURE(memcmp(&oa, &oc, sizeof oa) == 0);
+        if (i == 2500) /* a checkpoint of the walking controller */
+            CPG_ENSURE_OK(cpg_controller_restore(&c, &a));
+    }
+    CPG_ENSURE(oa.mode == CPG_MODE_WALK && oa.steps > 5);
+
+    /* refusals: NULL, and every way an image can have another shape */
+    unsigned char before[sizeof c];
+    memcpy(before, &c, sizeof c);
+    CPG_ENSURE_STATUS(cpg_controller_restore(NULL, &image), CPG_ERR_ARG);
+    CPG_ENSURE_STATUS(cpg_controller_restore(&c, NULL), CPG_ERR_ARG);
+    static cpg_controller bad;
+    for (int k = 0; k < 10; ++k)
+    {
+        bad = image;
+        switch (k)
+        {
+        case 0:
+            bad.def.weights_in_place = false;
+            break;
+        case 1:
+            bad.def.learn = true;
+            break;
+        case 2:
+            bad.lwr[1].n_basis = NB - 1;
+            break;
+        case 3:
+            bad.lwr[0].n_basis = 1;
+            bad.lwr[1].n_basis = 1;
+            break;
+        case 4:
+            bad.lwr[1].sin_c = bad.lwr[1].cos_c;
+            break;
+        case 5:
+            bad.lwr[0].w = NULL;
+            break;
+        case 6:
+            bad.lwr[1].P = rs_storage;
+            break;
+        case 7:
+            bad.lwr[0].n_half = (CPG_LWR_MAX_WINDOW + 1) / 2;
+            break;
+        case 8:
+            bad.mode = CPG_MODE_FAULT;
+            break;
+        default:
+            for (int t = 0; t < CPG_TYPE_COUNT; ++t)
+                bad.lwr[t].cos_c = bad.lwr[t].sin_c = NULL;
+            break;
+        }
+        CPG_ENSURE_STATUS(cpg_controller_restore(&c, &bad), CPG_ERR_ARG);
+        CPG_ENSURE(memcmp(before, &c, sizeof c) == 0);
+    }
+    /* a copying (not in-place) controller is not an image */
+    d.weights_in_place = false;
+    static cpg_controller copying;
+    CPG_ENSURE_OK(cpg_controller_init(&copying, &d, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE_STATUS(cpg_controller_restore(&c, &copying), CPG_ERR_ARG);
+    CPG_ENSURE(memcmp(before, &c, sizeof c) == 0);
+    return 0;
+}
+
 /* Determinism: two fresh instances fed the same 10 000 ticks end in the same
  * state (no hidden global state, no uninitialised reads). The value itself
  * depends on the build (float vs Q16.16, libm), so it is printed, not stored. */
@@ -1587,5 +1680,6 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_round_robin_is_rls);
     CPG_RUN(test_controller_determinism);
     CPG_RUN(test_controller_weights_in_place);
+    CPG_RUN(test_controller_restore);
     return cpg_test_finish(cpg_failures);
 }

@@ -269,6 +269,22 @@ CPG_API cpg_status cpg_controller_def_set_model(cpg_controller_def *def, int n_b
                                                 cpg_kernel kernel, cpg_scalar h, cpg_scalar alpha_z,
                                                 cpg_scalar beta_z, const cpg_scalar *w_hip,
                                                 const cpg_scalar *w_knee);
+/// Restore a controller from an image: a controller just after
+/// cpg_controller_init with weights_in_place (no learning), kept in memory that
+/// outlives ctl and does not change, with the weights and centre tables it
+/// points to (a generated header in flash: firmware_stub/tools/gen_image.c
+/// runs init on the host and prints the result as a const initializer). The
+/// MCU then links neither init nor its validation (3.7 KB of flash on a
+/// Cortex-M4F); the values were validated by the init that made them, in the
+/// same build (float or Q16.16) of the same version. The image's shape is
+/// checked: weights read in place, learning off, one n_basis, shared centre
+/// tables (cos then sin), a kernel window within CPG_LWR_MAX_WINDOW, not in
+/// fault mode. ctl gets a copy whose DMPs use ctl's own regressors (the
+/// image's DMP pointers are not read). A running controller of that shape is
+/// an image too (a checkpoint).
+/// @return CPG_OK, CPG_ERR_ARG (NULL, or not an image of that shape); on error
+///         ctl is unchanged.
+CPG_API cpg_status cpg_controller_restore(cpg_controller *ctl, const cpg_controller *image);
 /// Back to the post-init state (learned weights are kept).
 CPG_API void cpg_controller_reset(cpg_controller *ctl);
 /// The 1 kHz tick.
