@@ -404,12 +404,16 @@ cpg_status cpg_controller_restore(cpg_controller *ctl, const cpg_controller *ima
     const int n = hip->n_basis;
     bool ok = image->def.weights_in_place && !image->def.learn && n >= 2 &&
               n <= CPG_LWR_MAX_BASIS && hip->cos_c != NULL && hip->sin_c == hip->cos_c + n &&
-              (image->mode == CPG_MODE_STARTUP || image->mode == CPG_MODE_WALK);
+              (image->mode == CPG_MODE_STARTUP || image->mode == CPG_MODE_WALK) &&
+              image->def.startup_leg <= CPG_LEG_RIGHT; /* an index of the contacts */
+    /* the kernel window's index arithmetic relies on dc = 2 pi / N and n_half <= (N - 1) / 2 */
+    const cpg_scalar dc = ok ? cpg_div(CPG_TWO_PI, cpg_from_int(n)) : CPG_S(0.0);
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
     {
         const cpg_lwr *const l = &image->lwr[t];
-        ok = ok && l->n_basis == n && l->w != NULL && l->P == NULL && l->cos_c == hip->cos_c &&
-             l->sin_c == hip->sin_c && l->n_half >= 0 && 2 * l->n_half + 1 <= CPG_LWR_MAX_WINDOW;
+        ok = ok && l->n_basis == n && l->dc == dc && l->w != NULL && l->P == NULL &&
+             l->cos_c == hip->cos_c && l->sin_c == hip->sin_c && l->n_half >= 0 &&
+             l->n_half <= (n - 1) / 2 && 2 * l->n_half + 1 <= CPG_LWR_MAX_WINDOW;
     }
     CPG_CHECK(ok, CPG_ERR_ARG);
     *ctl = *image;

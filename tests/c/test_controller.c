@@ -1502,8 +1502,8 @@ static int test_controller_weights_in_place(void)
  * outputs of the init'ed one bit for bit, its DMPs on its own regressors (not
  * the image's);
  * restored from a running controller it continues as that one (a
- * checkpoint); an image of any other shape is refused with the target
- * byte for byte unchanged. */
+ * checkpoint); an image of any other shape (every index the tick takes from
+ * it) is refused with the target byte for byte unchanged. */
 static cpg_scalar rs_storage[CPG_CONTROLLER_STORAGE_LEN_IN_PLACE(NB)];
 static int test_controller_restore(void)
 {
@@ -1540,7 +1540,7 @@ static int test_controller_restore(void)
     CPG_ENSURE_STATUS(cpg_controller_restore(NULL, &image), CPG_ERR_ARG);
     CPG_ENSURE_STATUS(cpg_controller_restore(&c, NULL), CPG_ERR_ARG);
     static cpg_controller bad;
-    for (int k = 0; k < 10; ++k)
+    for (int k = 0; k < 13; ++k)
     {
         bad = image;
         switch (k)
@@ -1572,6 +1572,15 @@ static int test_controller_restore(void)
             break;
         case 8:
             bad.mode = CPG_MODE_FAULT;
+            break;
+        case 9:
+            bad.lwr[1].dc = cpg_add(bad.lwr[1].dc, bad.lwr[1].dc);
+            break;
+        case 10:
+            bad.lwr[0].n_half = (NB - 1) / 2 + 1; /* within the window limit, not N */
+            break;
+        case 11:
+            bad.def.startup_leg = CPG_LEG_COUNT;
             break;
         default:
             for (int t = 0; t < CPG_TYPE_COUNT; ++t)

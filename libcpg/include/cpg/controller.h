@@ -277,11 +277,13 @@ CPG_API cpg_status cpg_controller_def_set_model(cpg_controller_def *def, int n_b
 /// MCU then links neither init nor its validation (3.7 KB of flash on a
 /// Cortex-M4F); the values were validated by the init that made them, in the
 /// same build (float or Q16.16) of the same version. The image's shape is
-/// checked: weights read in place, learning off, one n_basis, shared centre
-/// tables (cos then sin), a kernel window within CPG_LWR_MAX_WINDOW, not in
-/// fault mode. ctl gets a copy whose DMPs use ctl's own regressors (the
-/// image's DMP pointers are not read). A running controller of that shape is
-/// an image too (a checkpoint).
+/// checked: weights read in place, learning off, one n_basis with its centre
+/// spacing 2 pi / N, shared centre tables (cos then sin), a kernel window
+/// within (N - 1) / 2 and CPG_LWR_MAX_WINDOW, a valid leading leg, not in fault
+/// mode (every index the tick takes from the image; its values are the tick's
+/// to guard: a non-finite state is a safe stop). ctl gets a copy whose DMPs use ctl's own
+/// regressors (the image's DMP pointers are not read). A running controller of that shape is an
+/// image too (a checkpoint).
 /// @return CPG_OK, CPG_ERR_ARG (NULL, or not an image of that shape); on error
 ///         ctl is unchanged.
 CPG_API cpg_status cpg_controller_restore(cpg_controller *ctl, const cpg_controller *image);
