@@ -14,7 +14,6 @@
 #include "fw_def.h"
 
 #include <stdio.h>
-#include <string.h>
 
 #define FW_STR(x) #x
 #define FW_XSTR(x) FW_STR(x)
@@ -36,12 +35,6 @@ static const char *format(char *buf, size_t len, cpg_scalar v)
 }
 
 static const char *lit(cpg_scalar v)
-{
-    static char buf[40];
-    return format(buf, sizeof buf, v);
-}
-
-static const char *lit2(cpg_scalar v)
 {
     static char buf[40];
     return format(buf, sizeof buf, v);
@@ -75,16 +68,16 @@ static void scalars(const char *field, const cpg_scalar *v, int n)
     printf("}, ");
 }
 
-/* a pointer of the image as an expression: the model's weights, the image's
- * centre table, or one of its own regressors */
-static const char *where(const void *p, const cpg_scalar *w_hip, const cpg_scalar *w_knee)
+/* a pointer of the image as an expression: the model's weights or the
+ * image's centre tables (NULL: none of these) */
+static const char *where(const void *p)
 {
     static char buf[128];
     if (p == NULL)
         return "NULL";
-    if (p == w_hip)
+    if (p == fw_model_w_hip)
         return "(cpg_scalar *)" FW_XSTR(fw_model_w_hip);
-    if (p == w_knee)
+    if (p == fw_model_w_knee)
         return "(cpg_scalar *)" FW_XSTR(fw_model_w_knee);
     const cpg_scalar *tables = g_ctl->lwr[CPG_TYPE_HIP].cos_c;
     if (p == tables)
@@ -100,14 +93,19 @@ static const char *where(const void *p, const cpg_scalar *w_hip, const cpg_scala
     return buf;
 }
 
-static int pointer(const char *field, const void *p, const cpg_scalar *w_hip,
-                   const cpg_scalar *w_knee)
+static int pointer(const char *field, const void *p)
 {
-    const char *e = where(p, w_hip, w_knee);
+    const char *e = where(p);
     if (e == NULL)
         return 1;
     printf(".%s = %s, ", field, e);
     return 0;
+}
+
+static void cycle_pair(const cpg_scalar v[2])
+{
+    printf("{%s, ", lit(v[0]));
+    printf("%s}, ", lit(v[1]));
 }
 
 static void osc(const cpg_osc *o)
@@ -169,7 +167,6 @@ static void gait(const cpg_gait *g)
 
 static int print_image(const cpg_controller *c)
 {
-    const cpg_scalar *w_hip = fw_model_w_hip, *w_knee = fw_model_w_knee;
     const int n = c->lwr[CPG_TYPE_HIP].n_basis;
     printf("/// Centre tables of the image: cos c_k, then sin c_k (%d) [-].\n", 2 * n);
     printf("static const cpg_scalar %s_centres[%d] = {\n    ", g_name, 2 * n);
@@ -189,10 +186,10 @@ static int print_image(const cpg_controller *c)
         sint("n_basis", l->n_basis);
         sint("n_half", l->n_half);
         scalar("dc", l->dc);
-        bad |= pointer("w", l->w, w_hip, w_knee);
-        bad |= pointer("cos_c", l->cos_c, w_hip, w_knee);
-        bad |= pointer("sin_c", l->sin_c, w_hip, w_knee);
-        bad |= pointer("P", l->P, w_hip, w_knee);
+        bad |= pointer("w", l->w);
+        bad |= pointer("cos_c", l->cos_c);
+        bad |= pointer("sin_c", l->sin_c);
+        bad |= pointer("P", l->P);
         uint("n_updates", l->n_updates);
         uint("n_skipped", l->n_skipped);
         uint("n_saturated", l->n_saturated);
@@ -245,10 +242,10 @@ static int print_image(const cpg_controller *c)
     }
     printf("    },\n    .cycle_y = {");
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
-        printf("{%s, %s}, ", lit(c->cycle_y[t][0]), lit2(c->cycle_y[t][1]));
+        cycle_pair(c->cycle_y[t]);
     printf("},\n    .cycle_z = {");
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)
-        printf("{%s, %s}, ", lit(c->cycle_z[t][0]), lit2(c->cycle_z[t][1]));
+        cycle_pair(c->cycle_z[t]);
     printf("},\n    ");
     scalars("q_start", c->q_start, CPG_JOINT_COUNT);
     scalar("time", c->time);
