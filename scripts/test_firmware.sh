@@ -77,7 +77,7 @@ for f in $B/images/*.h; do
   if diff -q "$f" "firmware_stub/data/$(basename "$f")" > /dev/null; then
     echo "$(basename "$f"): as generated"
   else
-    echo "$(basename "$f") differs from what gen_images.sh prints: run firmware_stub/tools/gen_data.sh"; fail=1
+    echo "$(basename "$f") differs from what gen_images.sh prints: run bash firmware_stub/tools/gen_images.sh firmware_stub/data"; fail=1
   fi
 done
 for v in float q16; do

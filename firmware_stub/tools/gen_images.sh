@@ -11,13 +11,19 @@ cd "$(dirname "$0")/../.."
 out=$1
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
+flags() { [ "$1" = q16 ] && echo -DCPG_FIXED_POINT; true; }
+# libcpg once per build; the images differ only in gen_image.c's options
+for v in float q16; do
+  mkdir -p "$T/$v"
+  (cd "$T/$v" && cc -std=c99 -O2 -ffp-contract=off $(flags $v) -I"$OLDPWD/libcpg/include" \
+    -c "$OLDPWD"/libcpg/src/*.c)
+done
 for cfg in fw_image25:25:0 fw_image25_paper:25:1 fw_image50:50:0; do
   IFS=: read -r name n paper <<<"$cfg"
   for v in float q16; do
-    def=""; [ $v = q16 ] && def=-DCPG_FIXED_POINT
-    cc -std=c99 -O2 -ffp-contract=off $def -DFW_N_BASIS=$n -DFW_PAPER=$paper -DFW_LEARN=0 \
+    cc -std=c99 -O2 -ffp-contract=off $(flags $v) -DFW_N_BASIS=$n -DFW_PAPER=$paper -DFW_LEARN=0 \
       -Ilibcpg/include -Ifirmware_stub -Ifirmware_stub/data firmware_stub/tools/gen_image.c \
-      libcpg/src/*.c -lm -o "$T/gen_$v"
+      "$T/$v"/*.o -lm -o "$T/gen_$v"
     "$T/gen_$v" "$name" | sed 's/ *$//' > "$T/$v.txt"
   done
   guard=$(echo "${name}_H" | tr '[:lower:]' '[:upper:]')
