@@ -3,7 +3,7 @@
 frequency come from the robot, not from calibration or the demonstration? One command
 prints every target row with PASS/FAIL and exits 1 on any miss (a benchmark, not a test):
 
-    python -m cpg.robustness_frequency [--network default|reset-only|paper] [--out DIR]
+    python -m cpg.robustness_frequency [--network default|reset-only|paper] [--set KEY=VALUE] [--out DIR]
     python -m cpg.robustness_frequency --compare DIR...   # markdown table, no walk
 
 Every walk starts from standing at the exact posture (seed 0) with the network's options
@@ -305,11 +305,13 @@ def rows(res: Dict[Tuple[Any, ...], Dict[str, Any]]) -> List[Dict[str, Any]]:
 
 
 def run(network: str, processes: Optional[int] = None, model: Optional[Path] = None,
-        log: Callable[[str], None] = lambda s: None) -> Dict[str, Any]:
-    """Learn the demonstrations, walk the plan for the network; the rows and the walks."""
+        log: Callable[[str], None] = lambda s: None,
+        overrides: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
+    """Learn the demonstrations, walk the plan for the network (sim keywords `overrides` on
+    top of its options, for an ablation); the rows and the walks."""
     if network not in robustness.NETWORKS:
         raise ValueError("network must be one of %s, got %r" % (sorted(robustness.NETWORKS), network))
-    base = walks.options(model, **robustness.NETWORKS[network])
+    base = walks.options(model, **dict(robustness.NETWORKS[network], **(overrides or {})))
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="cpg_freq_") as tmpd:
         tmp = Path(tmpd)
@@ -389,6 +391,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap.add_argument("--processes", type=int, default=None, help="worker processes (default: every core)")
     ap.add_argument("--model", type=Path, default=None, help=".cpgmodel (default: the sim's)")
     ap.add_argument("--out", type=Path, default=None, help="directory of results.json (default: none)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a sim option over the network's (cpg.sim.Sim keyword; numbers as float), "
+                         "repeatable: an ablation, e.g. --set hip_range=0")
     a = ap.parse_args(argv)
     if a.compare:
         try:
@@ -400,8 +405,18 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return 0
     if a.processes is not None and a.processes < 1:
         ap.error("--processes must be >= 1")
+    overrides: Dict[str, Any] = {}
+    for kv in a.set:
+        key, eq, value = kv.partition("=")
+        if not eq or not key:
+            ap.error("--set wants KEY=VALUE, got %r" % kv)
+        try:
+            overrides[key] = float(value)
+        except ValueError:
+            overrides[key] = value
     try:
-        out = run(a.network, a.processes, a.model, log=lambda s: print(s, file=sys.stderr))
+        out = run(a.network, a.processes, a.model, log=lambda s: print(s, file=sys.stderr),
+                  overrides=overrides)
     except (ValueError, sim.SimError) as exc:
         print("cpg.robustness_frequency: %s" % exc, file=sys.stderr)
         return 2

@@ -161,7 +161,8 @@ class Walk:
 
 class Sim:
     """One simulator instance. Keyword options as `sim_box2d --help` (SI units):
-    omega0, K, adapt, r0, y_m_hip ('sym' or rad), y_m_knee, kp_hip, kp_knee, kd,
+    omega0, K, adapt, r0, hip_range (rad, 0 = as learned), y_m_hip ('sym' or rad), y_m_knee,
+    kp_hip, kp_knee, kd,
     phase_coupling (k_c [1/s], 0 = the paper's reset-only network), phase_error_max,
     tau_max, torso ('locked'|'free'), actuation ('motor'|'torque'), contact
     ('rigid'|'penalty'), substeps, contact_k, contact_c, contact_ct, seed, ...;

@@ -64,6 +64,9 @@ extern "C"
         double K;               ///< Frequency-update gain, eq (19) [-].
         int adapt;              ///< 1: eq (19) at heel strikes; 0: fixed omega [-].
         double r0;              ///< Relative amplitude [-].
+        double hip_range;       ///< > 0: the learned pattern is scaled so that its hip
+                                ///< peak-to-peak range at r0 = 1 is this (the robot's stride,
+                                ///< whatever the demonstrator's); 0: as learned [rad].
         double y_m_hip;         ///< Run-time hip offset [rad].
         int y_m_hip_symmetric;  ///< 1: choose y_m_hip so the legs are symmetric at heel strike
                                 ///< (overrides y_m_hip).

@@ -49,6 +49,9 @@ const ConfigField kFields[] = {
 
     {"--r0", "R", "r0", nullptr, "-", FieldKind::Real, OFF(r0), 0, nullptr,
      Owner::Libcpg, kNone, kNone, Group::Controller, "relative amplitude of the pattern"},
+    {"--hip-range", "RAD", "hip_range_rad", nullptr, "rad", FieldKind::Real, OFF(hip_range), 0,
+     nullptr, Owner::Sim, 0.0, 10.0, Group::Controller,
+     "scale the learned pattern to this hip peak-to-peak at r0 1 (0: as learned)"},
     {"--ym-hip", "RAD|sym", "y_m_hip_rad", "y_m_hip_symmetric", "rad", FieldKind::RealOrSym,
      OFF(y_m_hip), OFF(y_m_hip_symmetric), nullptr, Owner::Libcpg, kNone, kNone,
      Group::Controller, "hip offset y_m; sym centres the heel-strike posture"},

@@ -91,6 +91,7 @@ extern "C"
         c.K = D(d.gait.K);
         c.adapt = d.gait.adapt ? 1 : 0;
         c.r0 = D(d.gait.r0);
+        c.hip_range = 0.0; // the pattern as learned
         c.y_m_hip = D(d.dmp[CPG_TYPE_HIP].y_m);
         c.y_m_hip_symmetric = 0;
         c.y_m_knee = D(d.dmp[CPG_TYPE_KNEE].y_m);
@@ -151,6 +152,7 @@ extern "C"
     {
         cpg_sim_config c = cpg_sim_paper_config();
         c.y_m_hip_symmetric = 1; // Table II: y_m_hip 0
+        c.hip_range = 0.8703618; // the paper: as learned; the bundled model's (its walk: r0 0.7)
         c.kp_knee = 8.0;         // Table II: 6
         c.kd = 0.2;              // Table II: 0.05
         c.phase_coupling = 8.0;  // the paper: 0 (reset only)

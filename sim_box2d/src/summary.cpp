@@ -42,7 +42,9 @@ std::string Walker::model_json() const
            json_string(m.kernel == CPG_KERNEL_VON_MISES ? "von_mises" : "gaussian") +
            ", \"n_basis\": " + std::to_string(m.n_basis) + ", \"h\": " + json_number(m.h) +
            ", \"alpha_z\": " + json_number(m.alpha_z) + ", \"beta_z\": " + json_number(m.beta_z) +
-           ", \"y_m_demo_rad\": [" + json_number(m.y_m[0]) + ", " + json_number(m.y_m[1]) + "]}";
+           ", \"y_m_demo_rad\": [" + json_number(m.y_m[0]) + ", " + json_number(m.y_m[1]) +
+           "], \"hip_range_rad\": " + json_number(learned_hip_range_) +
+           ", \"r0_built\": " + json_number(r0_) + "}";
 }
 
 // The robot's derived data (Table I and the ground), after the config table's fields.

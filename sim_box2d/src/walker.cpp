@@ -30,6 +30,30 @@ double D(cpg_scalar v)
     return static_cast<double>(cpg_to_float(v));
 }
 
+// Peak-to-peak range of the controller's hip pattern over one cycle at r = 1 [rad]:
+// libcpg's own DMP run from its limit-cycle state at phase 0, 1000 steps per cycle (the
+// cycle's shape in phase does not depend on omega; the system is linear in r).
+double hip_range_at_r1(const cpg_controller &ctl)
+{
+    constexpr size_t kSteps = 1000;
+    cpg_osc_def od = cpg_osc_default_def();
+    od.omega = S(2.0 * M_PI); // 1 s per cycle
+    od.r0 = ctl.gait.osc[CPG_JOINT_L_HIP].r0;
+    od.r_init = od.r0;
+    od.phi0 = S(0.0);
+    cpg_osc osc;
+    cpg_dmp dmp = ctl.dmp[CPG_JOINT_L_HIP];
+    std::vector<cpg_scalar> y(kSteps);
+    if (cpg_osc_init(&osc, &od) != CPG_OK ||
+        cpg_dmp_set_state(&dmp, ctl.cycle_y[CPG_TYPE_HIP][0], ctl.cycle_z[CPG_TYPE_HIP][0]) !=
+            CPG_OK ||
+        cpg_dmp_run(&dmp, &osc, S(1.0 / kSteps), kSteps, y.data(), nullptr, nullptr) != CPG_OK ||
+        !(D(od.r0) > 0.0))
+        return NAN;
+    const auto mm = std::minmax_element(y.begin(), y.end());
+    return (D(*mm.second) - D(*mm.first)) / D(od.r0);
+}
+
 BipedParams biped_params(const cpg_sim_config &c)
 {
     BipedParams p;
@@ -203,6 +227,21 @@ void Walker::init_controller()
                                     json_setting(D(def_.dt_max)) + " s");
     storage_.resize(cpg_controller_storage_len(def_.lwr.n_basis, false));
     cpg_status s = cpg_controller_init(&ctl_, &def_, storage_.data(), storage_.size());
+    r0_ = cfg_.r0;
+    if (s == CPG_OK && cfg_.hip_range > 0.0)
+    {
+        // Demonstrators differ in stride (and a 3 % smaller hip range moves the walking
+        // frequency by about 19 %, sim_box2d/README.md): the robot's stride is the robot's
+        // setting, the demonstration gives the shape, as y_m gives the offset.
+        learned_hip_range_ = hip_range_at_r1(ctl_);
+        if (!(learned_hip_range_ > 1e-3))
+            throw ModelError("the model '" + model_.file + "' has a hip range of " +
+                             json_number(learned_hip_range_) +
+                             " rad: too small to scale to hip_range_rad (give --hip-range 0)");
+        r0_ = cfg_.r0 * cfg_.hip_range / learned_hip_range_;
+        def_.gait.r0 = S(r0_);
+        s = cpg_controller_init(&ctl_, &def_, storage_.data(), storage_.size());
+    }
     if (s == CPG_OK && cfg_.y_m_hip_symmetric)
     {
         // The human hip pattern is asymmetric (about +10 deg at heel strike, -20 deg at
@@ -564,7 +603,7 @@ int Walker::modulate(double omega_hat, double r0, double y_m_hip, double y_m_kne
 
 std::array<double, 3> Walker::pattern_params() const
 {
-    return {cfg_.r0, cfg_.y_m_hip, cfg_.y_m_knee};
+    return {r0_, cfg_.y_m_hip, cfg_.y_m_knee};
 }
 
 void Walker::full_state(cpg_sim_full_state *s) const

@@ -134,12 +134,14 @@ class Walker
     std::unique_ptr<Biped> biped_;
     std::unique_ptr<Sensors> sensors_;
     double pendulum_omega_ = kPendulumOmega; ///< of the (scaled) legs [rad/s]
-    double fall_height_ = 0.0;               ///< fall_hip_height x leg_scale [m]
-    std::array<double, 2> posture_{};        ///< standing (hip, knee) as built [rad]
-    double push_t_ = -1.0;                   ///< when the push was applied, < 0 not yet [s]
-    double push_phi_ = 0.0;                  ///< push_leg's CPG phase then [rad]
-    double phi_prev_ = 0.0;                  ///< push_leg's CPG phase of the previous tick
-    double terrain_reached_t_ = -1.0;        ///< first time a foot passed terrain_at, < 0 never [s]
+    double r0_ = 0.0;                        ///< r0 as built: cfg r0, scaled by hip_range [-]
+    double learned_hip_range_ = NAN;  ///< the model's hip range at r0 1, if hip_range > 0 [rad]
+    double fall_height_ = 0.0;        ///< fall_hip_height x leg_scale [m]
+    std::array<double, 2> posture_{}; ///< standing (hip, knee) as built [rad]
+    double push_t_ = -1.0;            ///< when the push was applied, < 0 not yet [s]
+    double push_phi_ = 0.0;           ///< push_leg's CPG phase then [rad]
+    double phi_prev_ = 0.0;           ///< push_leg's CPG phase of the previous tick
+    double terrain_reached_t_ = -1.0; ///< first time a foot passed terrain_at, < 0 never [s]
     std::vector<cpg_scalar> storage_;
     std::array<std::vector<cpg_scalar>, 2> weights_;
     cpg_controller ctl_{};

@@ -51,7 +51,10 @@ ADDED = ("external_impulses", "external_force_ticks")
 ADDED_PARAMS = ("level_gain", "level_offset_max_rad")
 OFF = ["--level-gain", "0"]
 # settings added after both recordings, at their defaults (the same walk): left out of every hash
-ADDED_LATER = ("torso_inertia_kg_m2", "boom_stiffness_Nm_per_rad", "boom_damping_Nms_per_rad")
+ADDED_LATER = ("torso_inertia_kg_m2", "boom_stiffness_Nm_per_rad", "boom_damping_Nms_per_rad",
+               "hip_range_rad")
+# model keys added after both recordings (the default hip_range builds the bundled model's r0)
+ADDED_MODEL = ("file", "hip_range_rad", "r0_built")
 # case -> (log sha256, summary sha256) with the walking defaults' level_gain 0.3 (--paper: off)
 LEVEL_ON = {
     "default": ("d1cfd7914f95baae98f0c7e52c8fe02ae65c91618a369098a475d9578b4bd061",
@@ -77,7 +80,8 @@ def summary_hash(path, strip_added=True):
     s = json.load(open(path))
     for k in TIMING + ADDED:
         s.pop(k, None)
-    s.get("model", {}).pop("file", None)
+    for k in ADDED_MODEL:
+        s.get("model", {}).pop(k, None)
     for k in ADDED_LATER:
         s.get("params", {}).pop(k, None)
     if strip_added:

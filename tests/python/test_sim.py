@@ -163,6 +163,34 @@ def test_bad_options_raise():
         s.weights("ankle")
 
 
+def test_hip_range_scales_a_demonstrators_stride_away(tmp_path):
+    # The model scaled by 0.8 about y_m (weights and limit-cycle start: the DMP is linear in
+    # f) has 0.8 of the hip range; with hip_range the sim builds r0 / 0.8 and walks the
+    # bundled model's pattern (q_des the same); reference range: the model's own rollout.
+    from cpg.model import Model
+    m = Model.load(MODEL)
+    r = m.rollout(3.0 * m.period_s)
+    ref = float(np.ptp(r.y[-int(round(m.period_s / 0.001)):, 0]))
+    for j in ("hip", "knee"):
+        m.weights[j] = 0.8 * m.weights[j]
+        y0, z0 = m.start[j]
+        m.start[j] = (m.y_m[j] + 0.8 * (y0 - m.y_m[j]), 0.8 * z0)
+    small = tmp_path / "small.cpgmodel"
+    m.save(small)
+    a, b = _walk(1.0), sim.walk(duration=1.0, model=small)
+    ma, mb = a.summary["model"], b.summary["model"]
+    assert ma["hip_range_rad"] == pytest.approx(ref, abs=1e-3)
+    assert mb["hip_range_rad"] == pytest.approx(0.8 * ma["hip_range_rad"], rel=1e-5)
+    assert mb["r0_built"] == pytest.approx(ma["r0_built"] / 0.8, rel=1e-5)
+    assert ma["r0_built"] == pytest.approx(0.7, abs=1e-7)  # the default is the bundled model's
+    for c in ("qdes_lhip_rad", "qdes_rknee_rad"):
+        assert np.max(np.abs(a.log[c] - b.log[c])) < 1e-4
+    off = sim.Sim(model=small, log=False, hip_range=0.0).summary()["model"]
+    assert off["hip_range_rad"] is None and off["r0_built"] == pytest.approx(0.7, abs=1e-7)
+    with pytest.raises(ValueError, match="hip_range"):
+        sim.Sim(model=MODEL, log=False, hip_range=-0.1)
+
+
 @pytest.mark.parametrize("option, value", [("K", 2.0), ("omega0", -1.0), ("tau_max", 0.0),
                                            ("thigh_com", 0.5), ("torso_inertia", 0.0), ("boom_damping", 11.0),
                                            ("dt", 0.1)])
@@ -242,7 +270,7 @@ def test_pendulum_estimate_is_eq21_with_the_corrected_ratio():
     assert sim.Sim(model=MODEL, log=False).summary()["omega_pendulum_rad_s"] == sim.PENDULUM_OMEGA
 
 
-_FLOAT_OPTIONS = ("omega0", "K", "r0", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "phase_coupling",
+_FLOAT_OPTIONS = ("omega0", "K", "r0", "hip_range", "y_m_hip", "y_m_knee", "kp_hip", "kp_knee", "kd", "phase_coupling",
                   "phase_error_max", "level_gain", "level_offset_max",
                   "tau_max",
                   "refractory_s", "startup_duration", "startup_knee_lift", "startup_timeout",
