@@ -271,6 +271,8 @@ static int print_image(const cpg_controller *c)
     scalar("level_shank_ratio", k->level_shank_ratio);
     scalar("level_offset_max", k->level_offset_max);
     printf("\n            ");
+    scalar("retract_q", k->retract_q);
+    scalar("retract_phase", k->retract_phase);
     scalar("q_limit", k->q_limit);
     scalar("dt_max", k->dt_max);
     printf(".neg = {%s, %s}, ", k->neg[0] ? "true" : "false", k->neg[1] ? "true" : "false");

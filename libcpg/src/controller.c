@@ -90,6 +90,8 @@ cpg_controller_def cpg_controller_default_def(void)
     d.level_gain = CPG_S(0.0); /* the paper: no calibration */
     d.level_shank_ratio = CPG_S(1.0);
     d.level_offset_max = CPG_S(0.02);
+    d.retract_angle = CPG_S(0.0); /* the paper: the pattern only */
+    d.retract_phase = CPG_S(5.4);
     d.q_limit = CPG_S(6.28318530717959);
     d.dt_max = CPG_S(0.02);
     d.learn_every = 4; /* one joint's RLS update per tick (controller.h) */
@@ -205,6 +207,8 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
     s = cpg_status_worst(
         s, cpg_check_range(d->level_shank_ratio, CPG_S(1e-3), CPG_CONTROLLER_SHANK_RATIO_MAX));
     s = cpg_status_worst(s, cpg_check_range(d->level_offset_max, CPG_S(0.0), CPG_S(0.5)));
+    s = cpg_status_worst(s, cpg_check_range(d->retract_angle, CPG_S(0.0), CPG_S(0.5)));
+    s = cpg_status_worst(s, cpg_check_range(d->retract_phase, CPG_S(0.0), CPG_TWO_PI));
     s = cpg_status_worst(s, cpg_check_range(d->q_limit, CPG_S(1e-3), CPG_S(1000.0)));
     s = cpg_status_worst(s, cpg_check_range(d->dt_max, CPG_DT_MIN, CPG_DT_MAX));
     if (s != CPG_OK)
@@ -324,6 +328,8 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     ctl->def.level_gain = def->level_gain;
     ctl->def.level_shank_ratio = def->level_shank_ratio;
     ctl->def.level_offset_max = def->level_offset_max;
+    ctl->def.retract_q = signed_by(def->sign[CPG_TYPE_HIP] > CPG_S(0.0), def->retract_angle);
+    ctl->def.retract_phase = def->retract_phase;
     ctl->def.q_limit = def->q_limit;
     ctl->def.dt_max = def->dt_max;
     ctl->def.learn = def->lwr.learn;
@@ -661,6 +667,13 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
 CPG_NOINLINE static cpg_status controller_track(cpg_controller *ctl, const cpg_sensors *in,
                                                 cpg_output *out)
 {
+    /* Swing-leg retraction (CPG mode): a hip past retract_phase, in its leg's late swing (the
+     * stance leg's phase stays below about pi), is pulled back. |q_des| <= CPG_VALUE_MAX and
+     * retract_q <= 0.5 stay inside the scalar range; the bound below checks the sum. */
+    if (ctl->mode == CPG_MODE_WALK)
+        for (int j = CPG_JOINT_L_HIP; j < CPG_JOINT_COUNT; j += 2)
+            if (ctl->gait.osc[j].phi >= ctl->def.retract_phase)
+                out->q_des[j] = cpg_add_unchecked(out->q_des[j], ctl->def.retract_q);
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
         if (!cpg_bounded(out->q_des[j]) || !cpg_bounded(out->qd_des[j]))

@@ -78,6 +78,8 @@ extern "C"
         double phase_error_max; ///< Clamp of the coupling's robot-phase error, (0, pi] [rad].
         double level_gain; ///< Hip level calibration gain per heel strike, [0, 1], 0 = off [-].
         double level_offset_max; ///< Clamp of the hip level calibration's estimate, [0, 0.5] [rad].
+        double retract_angle;    ///< Swing-leg retraction, [0, 0.5], 0 = off [rad].
+        double retract_phase;    ///< Hip phase it starts at, [0, 2 pi] [rad].
         double tau_max;          ///< Torque limit per joint [N m].
         int torso_locked;        ///< 1: boom holds torso pitch; 0: free pitch.
         int actuation;           ///< cpg_sim_actuation.

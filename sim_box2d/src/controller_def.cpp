@@ -100,6 +100,8 @@ cpg_controller_def controller_def(const cpg_sim_config &cfg, const Model &m,
     def.phase_error_max = S(cfg.phase_error_max);
     def.level_gain = S(cfg.level_gain);
     def.level_offset_max = S(cfg.level_offset_max);
+    def.retract_angle = S(cfg.retract_angle);
+    def.retract_phase = S(cfg.retract_phase);
     {
         // the robot's leg: knee to foot centre over hip to knee (both scale with the legs)
         const BipedParams b;

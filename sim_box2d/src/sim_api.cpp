@@ -102,6 +102,8 @@ extern "C"
         c.phase_error_max = D(d.phase_error_max);
         c.level_gain = D(d.level_gain);
         c.level_offset_max = D(d.level_offset_max);
+        c.retract_angle = D(d.retract_angle);
+        c.retract_phase = D(d.retract_phase);
         c.tau_max = D(d.pd[CPG_TYPE_HIP].tau_max);
         c.refractory_s = D(d.gait.refractory_s);
         c.startup_duration = D(d.startup_duration);

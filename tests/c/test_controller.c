@@ -391,11 +391,20 @@ static int test_controller_bad_defs(void)
     bad.internal_cookie = 7;
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_ARG);
     CPG_ENSURE(cpg_test_asserts == a0 + 4);
-    for (int k = 0; k < 25; ++k)
+    for (int k = 0; k < 28; ++k)
     {
         bad = d;
         switch (k)
         {
+        case 25:
+            bad.retract_angle = S(-0.01);
+            break;
+        case 26:
+            bad.retract_angle = S(0.6);
+            break;
+        case 27:
+            bad.retract_phase = S(6.3); /* > 2 pi */
+            break;
         case 0:
             bad.sign[CPG_TYPE_HIP] = S(0.5);
             break;
@@ -687,6 +696,44 @@ static int level_after_strike(const cpg_scalar *q, double gain, double ratio, do
  * slope tan(0.25) (isosceles triangle); a common hip error e rotates both legs, so the
  * slope becomes tan(atan(slope) - e) whatever the knees; feet above each other (|dx| <
  * 0.1 thigh lengths) give no update. */
+/* Swing-leg retraction: the same walk with and without it has the same DMPs (the retraction
+ * is applied to the PD target only); every hip whose oscillator is at or past retract_phase
+ * gets q_des + retract_angle (hip sign -1: backward is +), every other q_des is unchanged, and
+ * the torque differs by Kp retract_angle where neither is clamped (qd_des unchanged). Both
+ * legs get their late swing. */
+static int test_controller_retraction(void)
+{
+    cpg_controller_def d0 = walk_def(false), d1 = d0;
+    d1.retract_angle = S(0.05);
+    d1.retract_phase = S(5.0);
+    static cpg_scalar st1[CPG_CONTROLLER_STORAGE_LEN(NB, 1)];
+    cpg_controller a, b;
+    CPG_ENSURE_OK(cpg_controller_init(&a, &d0, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE_OK(cpg_controller_init(&b, &d1, st1, sizeof st1 / sizeof st1[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output oa, ob;
+    int pulled[2] = {0, 0};
+    for (long i = 0; i < 6 * T_TICKS; ++i)
+    {
+        contacts(i, in.contact);
+        CPG_ENSURE_OK(cpg_controller_tick(&a, &in, S(DT), &oa));
+        CPG_ENSURE_OK(cpg_controller_tick(&b, &in, S(DT), &ob));
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        {
+            CPG_ENSURE(oa.phi[j] == ob.phi[j] && oa.qd_des[j] == ob.qd_des[j]);
+            const bool late = type_of(j) == CPG_TYPE_HIP && D(oa.phi[j]) >= 5.0;
+            CPG_ENSURE_NEAR(D(ob.q_des[j]) - D(oa.q_des[j]), late ? 0.05 : 0.0, 2e-5);
+            if (fabs(D(oa.torque[j])) < 2.5) /* both inside tau_max 3 (the PD clamps) */
+                CPG_ENSURE_NEAR(D(ob.torque[j]) - D(oa.torque[j]), late ? 8.0 * 0.05 : 0.0, 2e-4);
+            if (late)
+                ++pulled[j / 2];
+        }
+    }
+    CPG_ENSURE(pulled[0] > 0 && pulled[1] > 0);
+    return 0;
+}
+
 static int test_controller_level_geometry(void)
 {
 #if defined(CPG_FIXED_POINT)
@@ -1683,6 +1730,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_phase_coupling);
     CPG_RUN(test_controller_level);
     CPG_RUN(test_controller_level_geometry);
+    CPG_RUN(test_controller_retraction);
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_forcing_per_joint);
     CPG_RUN(test_controller_online_learning);

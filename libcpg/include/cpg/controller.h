@@ -46,6 +46,14 @@
 /// on a slope it would level the feet with the ground, hence the clamp (20 mrad: the
 /// calibration errors of the target, while a 3 deg uphill still walks).
 ///
+/// Swing-leg retraction (retract_angle > 0; a deviation from the paper, off by default,
+/// sim_box2d/README.md "Frequency targets" has the evidence): while a hip oscillator's phase
+/// is at or past retract_phase (the late swing of its leg; the heel strike resets it to 0),
+/// that hip's desired angle is moved backward (against flexion) by retract_angle,
+///   q_des_hip += -sign_hip * retract_angle   (qd_des unchanged),
+/// so the PD pulls the swing leg back by Kp retract_angle before touchdown: the foot comes
+/// down instead of skimming forward, and the touchdown time follows the body's fall.
+///
 /// On-line learning (learn = true): each tick also treats the measured joint
 /// motion as a demonstration (kinesthetic teaching: the teaching state z of
 /// every joint advances every tick) and runs RLS updates of the joint type's
@@ -75,6 +83,8 @@
 /// | level_gain       | 0 (off)          | [0, 1]              | -     |
 /// | level_shank_ratio| 1                | [1e-3, 10]          | -     |
 /// | level_offset_max | 0.02             | [0, 0.5]            | rad   |
+/// | retract_angle    | 0 (off)          | [0, 0.5]            | rad   |
+/// | retract_phase    | 5.4              | [0, 2 pi]           | rad   |
 /// | q_limit          | 2 pi             | [1e-3, 1000]        | rad   |
 /// | dt_max           | 0.02             | [CPG_DT_MIN, CPG_DT_MAX] | s |
 /// | learn_every      | 4                | 1, 2 or 4           | ticks |
@@ -173,6 +183,8 @@ typedef struct cpg_controller_def
     cpg_scalar level_gain; ///< Hip level calibration gain per heel strike, [0, 1], 0 = off [-].
     cpg_scalar level_shank_ratio; ///< Shank length over thigh length, (0, 10] [-].
     cpg_scalar level_offset_max;  ///< Clamp of the hip offset estimate, [0, 0.5] [rad].
+    cpg_scalar retract_angle;     ///< Swing-leg retraction, [0, 0.5], 0 = off [rad].
+    cpg_scalar retract_phase;     ///< Hip phase it starts at, [0, 2 pi] [rad].
     cpg_scalar q_limit;           ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
     cpg_scalar dt_max;            ///< Largest accepted dt, > 0 [s].
     int learn_every; ///< On-line learning: ticks between two updates of one joint, 1, 2 or 4 [-].
@@ -199,6 +211,8 @@ typedef struct cpg_controller_kept
     cpg_scalar level_gain;         ///< [-]
     cpg_scalar level_shank_ratio;  ///< [-]
     cpg_scalar level_offset_max;   ///< [rad]
+    cpg_scalar retract_q;          ///< -sign_hip retract_angle (robot convention) [rad].
+    cpg_scalar retract_phase;      ///< [rad]
     cpg_scalar q_limit;            ///< [rad]
     cpg_scalar dt_max;             ///< [s]
     bool neg[CPG_TYPE_COUNT];      ///< Robot sign per joint type is -1 (else +1).
@@ -211,6 +225,7 @@ typedef struct cpg_controller_kept
 /// The controller. Read the documented fields only.
 typedef struct cpg_controller
 {
+    cpg_controller_kept def;               ///< What init keeps of the def (first: short offsets).
     cpg_lwr lwr[CPG_TYPE_COUNT];           ///< Regressors (hip, knee).
     cpg_dmp dmp[CPG_JOINT_COUNT];          ///< One DMP per joint.
     cpg_scalar teach_z[CPG_JOINT_COUNT];   ///< Teaching state z per joint (learn mode) [rad].
@@ -224,11 +239,10 @@ typedef struct cpg_controller
 #if defined(CPG_FIXED_POINT)
     uint32_t time_sub; ///< time below one LSB [2^-28 s].
 #endif
-    int mode;                ///< cpg_mode.
-    uint8_t learn_slot;      ///< Ticks since init or reset, modulo learn_every [-].
-    bool started;            ///< First tick seen.
-    bool lead_lifted;        ///< Start-up: leading foot has left the ground.
-    cpg_controller_kept def; ///< What init keeps of the def.
+    int mode;           ///< cpg_mode.
+    uint8_t learn_slot; ///< Ticks since init or reset, modulo learn_every [-].
+    bool started;       ///< First tick seen.
+    bool lead_lifted;   ///< Start-up: leading foot has left the ground.
 } cpg_controller;
 
 /// Storage length in cpg_scalar elements (0 if n_basis is out of range).
