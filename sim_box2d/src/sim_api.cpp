@@ -159,6 +159,8 @@ extern "C"
         c.kd = 0.2;              // Table II: 0.05
         c.phase_coupling = 8.0;  // the paper: 0 (reset only)
         c.level_gain = 0.3;      // the paper: no calibration (issue 12, sim_box2d/README.md)
+        c.retract_angle = 0.05;  // the paper: none; swing-leg retraction (issue 12, sim_box2d/README.md)
+        c.r0 = 0.75;             // Table II: 0.7 (with the retraction: the frequency's level)
         return c;
     }
 

@@ -49,6 +49,9 @@ ADDED = ("external_impulses", "external_force_ticks")
 # level_gain 0.3: the cases run with "--level-gain 0" against the hashes above (the plant and
 # libcpg otherwise unchanged, bit for bit), and the default ones against LEVEL_ON below
 ADDED_PARAMS = ("level_gain", "level_offset_max_rad")
+# the swing-leg retraction and r0 0.75 of the walking defaults (issue 12) came later still:
+# every run here turns them off, so the walks are the recorded ones (the plant unchanged)
+BEFORE_RETRACTION = ["--retract-angle", "0", "--r0", "0.7"]
 OFF = ["--level-gain", "0"]
 # settings added after both recordings, at their defaults (the same walk): left out of every hash
 ADDED_LATER = ("torso_inertia_kg_m2", "boom_stiffness_Nm_per_rad", "boom_damping_Nms_per_rad",
@@ -103,6 +106,8 @@ def main(binary, show):
     n = 0
     with tempfile.TemporaryDirectory() as tmp:
         for name, (opts, log_ref, sum_ref) in CASES.items():
+            if name != "paper":  # --paper has these off already (and refuses no option)
+                opts = opts + BEFORE_RETRACTION
             runs = [("off", opts + OFF, (log_ref, sum_ref), True)]
             if name != "paper":  # --paper has the calibration off already
                 runs.append(("on", opts, LEVEL_ON.get(name), False))

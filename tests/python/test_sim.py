@@ -182,11 +182,12 @@ def test_hip_range_scales_a_demonstrators_stride_away(tmp_path):
     assert ma["hip_range_rad"] == pytest.approx(ref, abs=1e-3)
     assert mb["hip_range_rad"] == pytest.approx(0.8 * ma["hip_range_rad"], rel=1e-5)
     assert mb["r0_built"] == pytest.approx(ma["r0_built"] / 0.8, rel=1e-5)
-    assert ma["r0_built"] == pytest.approx(0.7, abs=1e-7)  # the default is the bundled model's
+    r0 = sim.lib.cpg_sim_default_config().r0
+    assert ma["r0_built"] == pytest.approx(r0, abs=1e-7)  # the default is the bundled model's
     for c in ("qdes_lhip_rad", "qdes_rknee_rad"):
         assert np.max(np.abs(a.log[c] - b.log[c])) < 1e-4
     off = sim.Sim(model=small, log=False, hip_range=0.0).summary()["model"]
-    assert off["hip_range_rad"] is None and off["r0_built"] == pytest.approx(0.7, abs=1e-7)
+    assert off["hip_range_rad"] is None and off["r0_built"] == pytest.approx(r0, abs=1e-7)
     with pytest.raises(ValueError, match="hip_range"):
         sim.Sim(model=MODEL, log=False, hip_range=-0.1)
 

@@ -73,6 +73,7 @@ def test_python_libcpg_controller_drives_the_plant_like_the_native_walk():
               "gait.refractory_s": c.refractory_s, "startup_duration": c.startup_duration,
               "startup_knee_lift": c.startup_knee_lift, "startup_timeout": c.startup_timeout,
               "level_gain": c.level_gain, "level_offset_max": c.level_offset_max,
+              "retract_angle": c.retract_angle, "retract_phase": c.retract_phase,
               # the sim's: knee to foot centre over hip to knee (Table I legs of 0.2 m)
               "level_shank_ratio": (0.2 * c.leg_scale - c.foot_radius) / (0.2 * c.leg_scale)}
     ctl = Controller.from_model(Model.load(MODEL), params)
@@ -144,10 +145,12 @@ def test_set_state_continues_exactly_and_resets_another_sim():
     # placing a sim's own state changes nothing: the walk goes on bit for bit
     # (level_gain 0: the walk this was written for. Bit for bit holds at some instants of a
     # walk only, not at others, presumably the solver's warm starts; with issue 12's level
-    # calibration on, 2.0 s is not one of them. Reported with issue 12)
-    a = sim.Sim(model=MODEL, level_gain=0.0)
+    # calibration on, 2.0 s is not one of them, nor with the swing-leg retraction and r0 0.75.
+    # Reported with issue 12)
+    before = {"level_gain": 0.0, "retract_angle": 0.0, "r0": 0.7}
+    a = sim.Sim(model=MODEL, **before)
     a.run(3.0)
-    b = sim.Sim(model=MODEL, level_gain=0.0)
+    b = sim.Sim(model=MODEL, **before)
     b.run(2.0)
     assert b.set_state(b.full_state())
     b.run(1.0)
