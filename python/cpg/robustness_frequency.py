@@ -79,7 +79,7 @@ SLOPE_DEG = 3.0
 SLOPE_LADDER_DEG = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0)
 STEP_DOWN_M = -0.01
 STEP_LADDER_M = (-0.005, -0.01, -0.02, -0.03, -0.05)
-BOOM_SPRING = (20.0, 0.1)    #: free torso's smallest change: boom pitch spring [N m/rad, N m s/rad]
+BOOM_SPRING = (30.0, 0.1)    #: free torso's smallest change: boom pitch spring [N m/rad, N m s/rad]
 
 
 def _cycle_csv(path: Path, period_s: float, hip_gain: float, knee_gain: float,

@@ -79,7 +79,7 @@ def test_rows_pass_and_fail_on_hand_made_results():
     assert not rows[("3 demonstration", "limp")]["pass"] and rows[("3 demonstration", "clean")]["pass"]
     assert not rows[("5 free torso", "9 walks last 60 s")]["pass"]
     # the boom spring beside target 5 is a measurement, shown but not counted
-    boom = rows[("5 free torso", "smallest change: boom spring 20 N m/rad, 0.1 N m s/rad")]
+    boom = rows[("5 free torso", "smallest change: boom spring %g N m/rad, %g N m s/rad" % rf.BOOM_SPRING)]
     assert boom["info"] and not boom["pass"] and boom["detail"].startswith("1/9 fell")
     targets = [r for r in rows.values() if not r["info"]]
     text = rf.format_rows({"network": "x", "options": {}, "walks": 0, "wall_s": 0.0,
