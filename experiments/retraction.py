@@ -11,13 +11,20 @@ defaults, and the pattern size alone). Each point is the whole of
 printed as one line: rows passed, the nominal omega and its distance to the pendulum
 estimate, the leg-length ratios omega(x0.8) / omega(x1) and omega(x1.25) / omega(x1) against
 the pendulum's 1.118 / 0.894, the largest calibration shift, the spread of the demonstrations
-and the failed rows. Writes OUT/results.txt.
+and the failed rows. Then the swing foot's approach at touchdown with and without the
+retraction (30 s walks, the heel strikes after 15 s: the foot centre's velocity over the
+last 10 ms and its fall over the last 20 ms). Writes OUT/results.txt.
 
 Usage: experiments/retraction.py [--out DIR]  (~8 min on 2 cores)"""
 from __future__ import annotations
 
+import math
+
+import numpy as np
+
 import common
 from cpg import robustness_frequency as rf
+from cpg import sim, walks
 
 DEFAULT = (0.05, 5.4, 0.75)  #: retract_angle [rad], retract_phase [rad], r0 [-]
 POINTS = [DEFAULT, (0.03, 5.4, 0.73), (0.07, 5.4, 0.77), (0.05, 5.3, 0.75), (0.05, 5.5, 0.75),
@@ -49,6 +56,23 @@ def line(point, out) -> str:
                 "; also fails: " + ", ".join(others) if others else ""))
 
 
+def touchdown(model, opts) -> str:
+    """The swing foot's approach over the heel strikes after 15 s of a 30 s walk."""
+    w = sim.walk(duration=30.0, **walks.options(model, **opts))
+    d, hs = w.log, w.log["heel_strike"]
+    down, fwd, fall = [], [], []
+    for i in np.where((hs >= 0) & (d["t_s"] > 15.0))[0]:
+        side = "l" if int(hs[i]) == 0 else "r"
+        fy, fx = d["foot_%sy_m" % side], d["foot_%sx_m" % side]
+        down.append((fy[i - 11] - fy[i - 1]) / 0.010)
+        fwd.append((fx[i - 1] - fx[i - 11]) / 0.010)
+        fall.append(1e3 * (fy[i - 21] - fy[i - 1]))
+    ang = [math.degrees(math.atan2(a, b)) for a, b in zip(down, fwd)]
+    return ("down %.3f-%.3f m/s, forward %.2f-%.2f m/s (%.1f-%.1f deg below horizontal); "
+            "fall over the last 20 ms %.1f-%.1f mm" % (min(down), max(down), min(fwd), max(fwd),
+                                                         min(ang), max(ang), min(fall), max(fall)))
+
+
 def main() -> None:
     a = common.parse(common.parser("retraction", __doc__))
     with common.results(a.out / "results.txt"):
@@ -58,6 +82,9 @@ def main() -> None:
             out = rf.run("default", a.processes, a.model,
                          overrides={"retract_angle": p[0], "retract_phase": p[1], "r0": p[2]})
             print(line(p, out), flush=True)
+        print("swing foot at touchdown, last 10 ms before the heel strike:")
+        print("  retraction off (r0 0.70): " + touchdown(a.model, {"retract_angle": 0.0, "r0": 0.7}))
+        print("  defaults:                 " + touchdown(a.model, {}))
 
 
 if __name__ == "__main__":

@@ -154,12 +154,12 @@ extern "C"
     {
         cpg_sim_config c = cpg_sim_paper_config();
         c.y_m_hip_symmetric = 1; // Table II: y_m_hip 0
-        c.hip_range = 0.8703618; // the paper: as learned; the bundled model's (its walk: r0 0.7)
+        c.hip_range = 0.8703618; // the paper: as learned; the bundled model's (r0 applies as is)
         c.kp_knee = 8.0;         // Table II: 6
         c.kd = 0.2;              // Table II: 0.05
         c.phase_coupling = 8.0;  // the paper: 0 (reset only)
         c.level_gain = 0.3;      // the paper: no calibration (issue 12, sim_box2d/README.md)
-        c.retract_angle = 0.05;  // the paper: none; swing-leg retraction (issue 12, sim_box2d/README.md)
+        c.retract_angle = 0.05;  // the paper: none (swing-leg retraction, issue 12)
         c.r0 = 0.75;             // Table II: 0.7 (with the retraction: the frequency's level)
         return c;
     }

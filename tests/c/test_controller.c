@@ -1587,11 +1587,14 @@ static int test_controller_restore(void)
     CPG_ENSURE_STATUS(cpg_controller_restore(NULL, &image), CPG_ERR_ARG);
     CPG_ENSURE_STATUS(cpg_controller_restore(&c, NULL), CPG_ERR_ARG);
     static cpg_controller bad;
-    for (int k = 0; k < 13; ++k)
+    for (int k = 0; k < 14; ++k)
     {
         bad = image;
         switch (k)
         {
+        case 13:
+            bad.def.retract_q = S(0.6); /* the tick adds it unchecked: |retract_q| <= 0.5 */
+            break;
         case 0:
             bad.def.weights_in_place = false;
             break;

@@ -52,7 +52,9 @@
 /// that hip's desired angle is moved backward (against flexion) by retract_angle,
 ///   q_des_hip += -sign_hip * retract_angle   (qd_des unchanged),
 /// so the PD pulls the swing leg back by Kp retract_angle before touchdown: the foot comes
-/// down instead of skimming forward, and the touchdown time follows the body's fall.
+/// down instead of skimming forward, and the touchdown time follows the body's fall. A
+/// stance leg's phase stays below about pi, so a retract_phase above pi pulls only the
+/// swing leg; the start-up move has none.
 ///
 /// On-line learning (learn = true): each tick also treats the measured joint
 /// motion as a demonstration (kinesthetic teaching: the teaching state z of
@@ -294,7 +296,8 @@ CPG_API cpg_status cpg_controller_def_set_model(cpg_controller_def *def, int n_b
 /// checked: weights read in place, learning off, one n_basis with its centre
 /// spacing 2 pi / N, shared centre tables (cos then sin), a kernel window
 /// within (N - 1) / 2 and CPG_LWR_MAX_WINDOW, a valid leading leg, not in fault
-/// mode (every index the tick takes from the image; its values are the tick's
+/// mode, a retraction within 0.5 rad (every index the tick takes from the image, and
+/// the one value it adds without a saturation test; its other values are the tick's
 /// to guard: a non-finite state is a safe stop). ctl gets a copy whose DMPs use ctl's own
 /// regressors (the image's DMP pointers are not read). A running controller of that shape is an
 /// image too (a checkpoint).
