@@ -164,6 +164,7 @@ class Sim:
     omega0, K, adapt, r0, hip_range (rad, 0 = as learned), y_m_hip ('sym' or rad), y_m_knee,
     kp_hip, kp_knee, kd,
     phase_coupling (k_c [1/s], 0 = the paper's reset-only network), phase_error_max,
+    level_gain, retract_angle / retract_phase (swing-leg retraction [rad], 0 = off),
     tau_max, torso ('locked'|'free'), actuation ('motor'|'torque'), contact
     ('rigid'|'penalty'), substeps, contact_k, contact_c, contact_ct, seed, ...;
     paper=True starts from Table II exactly instead of the walking defaults.
