@@ -230,9 +230,12 @@ void Walker::init_controller()
     r0_ = cfg_.r0;
     if (s == CPG_OK && cfg_.hip_range > 0.0)
     {
-        // Demonstrators differ in stride (and a 3 % smaller hip range moves the walking
-        // frequency by about 19 %, sim_box2d/README.md): the robot's stride is the robot's
-        // setting, the demonstration gives the shape, as y_m gives the offset.
+        // Demonstrators differ in stride (a 3 % smaller hip range moved the walking frequency
+        // by 27 % before the retraction, sim_box2d/README.md): the robot's stride is the
+        // robot's setting, the demonstration gives the shape, as y_m gives the offset.
+        if (!(cfg_.r0 > 0.0))
+            throw std::invalid_argument("config r0 = " + json_setting(cfg_.r0) +
+                                        ": must be > 0 with hip_range_rad (or give --hip-range 0)");
         learned_hip_range_ = hip_range_at_r1(ctl_);
         if (!(learned_hip_range_ > 1e-3))
             throw ModelError("the model '" + model_.file + "' has a hip range of " +
