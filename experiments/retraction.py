@@ -26,7 +26,8 @@ import common
 from cpg import robustness_frequency as rf
 from cpg import sim, walks
 
-DEFAULT = (0.05, 5.4, 0.75)  #: retract_angle [rad], retract_phase [rad], r0 [-]
+_C = sim.lib.cpg_sim_default_config()
+DEFAULT = (_C.retract_angle, _C.retract_phase, _C.r0)  #: the sim's [rad], [rad], [-]
 POINTS = [DEFAULT, (0.03, 5.4, 0.73), (0.07, 5.4, 0.77), (0.05, 5.3, 0.75), (0.05, 5.5, 0.75),
           (0.07, 5.5, 0.75), (0.05, 5.4, 0.73), (0.05, 5.4, 0.77), (0.05, 5.4, 0.70),
           (0.0, 5.4, 0.70), (0.0, 5.4, 0.75)]
@@ -51,7 +52,7 @@ def line(point, out) -> str:
             "leg ratios %.3f / %.3f; calibration <= %.1f %%; demonstrations %.2f-%.2f rad/s; "
             "forward 3 N s falls at %d of 8 phases%s" % (
                 point[0], point[1], point[2], len(targets) - len(failed), len(targets), nom,
-                100 * (nom / rf.sim.PENDULUM_OMEGA - 1), short / nom, long_ / nom,
+                100 * (nom / sim.PENDULUM_OMEGA - 1), short / nom, long_ / nom,
                 100 * max(calib), min(demos), max(demos), pushes,
                 "; also fails: " + ", ".join(others) if others else ""))
 
