@@ -92,6 +92,9 @@ cpg_controller_def cpg_controller_default_def(void)
     d.level_offset_max = CPG_S(0.02);
     d.retract_angle = CPG_S(0.0); /* the paper: the pattern only */
     d.retract_phase = CPG_S(5.4);
+    d.place_gain = CPG_S(0.0); /* the paper: no placement */
+    d.place_speed = CPG_S(0.8);
+    d.thigh_length = CPG_S(0.2); /* Table I */
     d.q_limit = CPG_S(6.28318530717959);
     d.dt_max = CPG_S(0.02);
     d.learn_every = 4; /* one joint's RLS update per tick (controller.h) */
@@ -209,6 +212,9 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
     s = cpg_status_worst(s, cpg_check_range(d->level_offset_max, CPG_S(0.0), CPG_S(0.5)));
     s = cpg_status_worst(s, cpg_check_range(d->retract_angle, CPG_S(0.0), CPG_S(0.5)));
     s = cpg_status_worst(s, cpg_check_range(d->retract_phase, CPG_S(0.0), CPG_TWO_PI));
+    s = cpg_status_worst(s, cpg_check_range(d->place_gain, CPG_S(0.0), CPG_S(2.0)));
+    s = cpg_status_worst(s, cpg_check_range(d->place_speed, CPG_S(0.0), CPG_S(10.0)));
+    s = cpg_status_worst(s, cpg_check_range(d->thigh_length, CPG_S(1e-3), CPG_S(10.0)));
     s = cpg_status_worst(s, cpg_check_range(d->q_limit, CPG_S(1e-3), CPG_S(1000.0)));
     s = cpg_status_worst(s, cpg_check_range(d->dt_max, CPG_DT_MIN, CPG_DT_MAX));
     if (s != CPG_OK)
@@ -330,6 +336,13 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
     ctl->def.level_offset_max = def->level_offset_max;
     ctl->def.retract_q = signed_by(def->sign[CPG_TYPE_HIP] > CPG_S(0.0), def->retract_angle);
     ctl->def.retract_phase = def->retract_phase;
+    /* v = -((l_t + l_s) sign_h qd_h - l_s sign_k qd_k) (controller.h), times place_gain */
+    const cpg_scalar l_shank = cpg_mul(def->level_shank_ratio, def->thigh_length);
+    const cpg_scalar g_shank = cpg_mul(def->place_gain, l_shank);
+    ctl->def.place_hip = signed_by(def->sign[CPG_TYPE_HIP] > CPG_S(0.0),
+                                   cpg_mul(def->place_gain, cpg_add(def->thigh_length, l_shank)));
+    ctl->def.place_knee = signed_by(def->sign[CPG_TYPE_KNEE] < CPG_S(0.0), g_shank);
+    ctl->def.place_v0 = cpg_mul(def->place_gain, def->place_speed);
     ctl->def.q_limit = def->q_limit;
     ctl->def.dt_max = def->dt_max;
     ctl->def.learn = def->lwr.learn;
@@ -660,6 +673,28 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
     return s;
 }
 
+/* Foot placement (controller.h): the swing hip's target forward by place_gain times the
+ * stance leg's speed beyond place_speed, at most 0.5 rad. Out of line: off, it costs the
+ * tick one compare. */
+CPG_NOINLINE static void controller_place(const cpg_controller *ctl, const cpg_sensors *in,
+                                          cpg_output *out)
+{
+    const cpg_controller_kept *d = &ctl->def;
+    const int leg = ctl->gait.stance_leg;
+    if (leg == CPG_LEG_NONE)
+        return;
+    const int hip = leg == CPG_LEG_LEFT ? CPG_JOINT_L_HIP : CPG_JOINT_R_HIP;
+    const int swing = hip ^ CPG_JOINT_R_HIP; /* the other leg's hip: 0 <-> 2 */
+    const cpg_scalar e = cpg_sub(
+        cpg_add(cpg_mul(d->place_hip, in->qd[hip]), cpg_mul(d->place_knee, in->qd[hip + 1])),
+        d->place_v0);
+    if (e <= CPG_S(0.0))
+        return;
+    const cpg_scalar dq = e < CPG_S(0.5) ? e : CPG_S(0.5); /* flexion */
+    out->q_des[swing] = d->neg[CPG_TYPE_HIP] ? cpg_sub(out->q_des[swing], dq)
+                                             : cpg_add(out->q_des[swing], dq);
+}
+
 /* PD tracking of every joint, and the torque contract: a torque that is not
  * finite or beyond its joint's limit is a fault, never an output. The sensors
  * were checked (|q| <= q_limit, |qd| <= CPG_VALUE_MAX); a desired value beyond
@@ -675,6 +710,8 @@ CPG_NOINLINE static cpg_status controller_track(cpg_controller *ctl, const cpg_s
         for (int j = CPG_JOINT_L_HIP; j < CPG_JOINT_COUNT; j += 2)
             if (ctl->gait.osc[j].phi >= ctl->def.retract_phase)
                 out->q_des[j] = cpg_add_unchecked(out->q_des[j], ctl->def.retract_q);
+    if (ctl->mode == CPG_MODE_WALK && ctl->def.place_hip != CPG_S(0.0))
+        controller_place(ctl, in, out);
     for (int j = 0; j < CPG_JOINT_COUNT; ++j)
     {
         if (!cpg_bounded(out->q_des[j]) || !cpg_bounded(out->qd_des[j]))

@@ -54,7 +54,7 @@ __all__ = ["NETWORKS", "plan", "run", "main"]
 NETWORKS: Dict[str, Dict[str, Any]] = {
     "default": {},
     "reset-only": {"phase_coupling": 0.0, "kp_knee": 6.0, "level_gain": 0.0, "hip_range": 0.0,
-                   "retract_angle": 0.0, "r0": 0.7},
+                   "retract_angle": 0.0, "r0": 0.7, "place_gain": 0.0},
     "paper": {"paper": True},
 }
 DURATION_S = 30.0         #: every walk [s]

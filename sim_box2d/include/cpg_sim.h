@@ -80,6 +80,8 @@ extern "C"
         double level_offset_max; ///< Clamp of the hip level calibration's estimate, [0, 0.5] [rad].
         double retract_angle;    ///< Swing-leg retraction, [0, 0.5], 0 = off [rad].
         double retract_phase;    ///< Hip phase it starts at, [0, 2 pi] [rad].
+        double place_gain;       ///< Foot placement gain, [0, 2], 0 = off [rad s/m].
+        double place_speed;      ///< Hip speed above which it acts, [0, 10] [m/s].
         double tau_max;          ///< Torque limit per joint [N m].
         int torso_locked;        ///< 1: boom holds torso pitch; 0: free pitch.
         int actuation;           ///< cpg_sim_actuation.

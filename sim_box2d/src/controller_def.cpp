@@ -102,13 +102,19 @@ cpg_controller_def controller_def(const cpg_sim_config &cfg, const Model &m,
     def.level_offset_max = S(cfg.level_offset_max);
     def.retract_angle = S(cfg.retract_angle);
     def.retract_phase = S(cfg.retract_phase);
+    def.place_gain = S(cfg.place_gain);
+    def.place_speed = S(cfg.place_speed);
     {
         // the robot's leg: knee to foot centre over hip to knee (both scale with the legs)
         const BipedParams b;
         const double r =
             (b.l_shank * cfg.leg_scale - cfg.foot_radius) / (b.l_thigh * cfg.leg_scale);
+        const double thigh = b.l_thigh * cfg.leg_scale;
         if (std::isfinite(r) && r > 0.0) // else the sim refuses leg_scale or foot_radius itself
+        {
             def.level_shank_ratio = S(r);
+            def.thigh_length = S(thigh);
+        }
     }
     def.startup_duration = S(cfg.startup_duration);
     def.startup_knee_lift = S(cfg.startup_knee_lift);

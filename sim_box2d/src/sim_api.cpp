@@ -104,6 +104,8 @@ extern "C"
         c.level_offset_max = D(d.level_offset_max);
         c.retract_angle = D(d.retract_angle);
         c.retract_phase = D(d.retract_phase);
+        c.place_gain = D(d.place_gain);
+        c.place_speed = D(d.place_speed);
         c.tau_max = D(d.pd[CPG_TYPE_HIP].tau_max);
         c.refractory_s = D(d.gait.refractory_s);
         c.startup_duration = D(d.startup_duration);
@@ -161,6 +163,7 @@ extern "C"
         c.level_gain = 0.3;      // the paper: no calibration (issue 12, sim_box2d/README.md)
         c.retract_angle = 0.05;  // the paper: none (swing-leg retraction, issue 12)
         c.r0 = 0.75;             // Table II: 0.7 (with the retraction: the frequency's level)
+        c.place_gain = 0.2;      // the paper: none (foot placement for pushes, issue 12)
         return c;
     }
 

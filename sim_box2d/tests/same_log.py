@@ -50,12 +50,15 @@ ADDED = ("external_impulses", "external_force_ticks")
 # libcpg otherwise unchanged, bit for bit), and the default ones against LEVEL_ON below
 ADDED_PARAMS = ("level_gain", "level_offset_max_rad")
 # the swing-leg retraction and r0 0.75 of the walking defaults (issue 12) came later still:
-# every run here turns them off, so the walks are the recorded ones (the plant unchanged)
-BEFORE_RETRACTION = ["--retract-angle", "0", "--r0", "0.7"]
+# every run here turns them off, so the walks are the recorded ones (the plant unchanged);
+# so too the foot placement that followed (it changes the walks where the hip speed passes
+# place_speed, e.g. the pushes)
+BEFORE_RETRACTION = ["--retract-angle", "0", "--r0", "0.7", "--place-gain", "0"]
 OFF = ["--level-gain", "0"]
 # settings added after both recordings, at their defaults (the same walk): left out of every hash
 ADDED_LATER = ("torso_inertia_kg_m2", "boom_stiffness_Nm_per_rad", "boom_damping_Nms_per_rad",
-               "hip_range_rad", "retract_angle_rad", "retract_phase_rad")
+               "hip_range_rad", "retract_angle_rad", "retract_phase_rad",
+               "place_gain_rad_s_per_m", "place_speed_m_s")
 # model keys added after both recordings (the default hip_range builds the bundled model's r0)
 ADDED_MODEL = ("file", "hip_range_rad", "r0_built")
 # case -> (log sha256, summary sha256) with the walking defaults' level_gain 0.3 (--paper: off)

@@ -56,6 +56,16 @@
 /// stance leg's phase stays below about pi, so a retract_phase above pi pulls only the
 /// swing leg; the start-up move has none.
 ///
+/// Foot placement (place_gain > 0; a deviation from the paper, off by default, for pushes:
+/// sim_box2d/README.md "Foot placement"): the hip's forward speed over the stance foot,
+/// from the stance leg's joint rates (legs of thigh_length and level_shank_ratio times it,
+/// linearised about the upright leg: cos 1), in flexion angles y = sign q,
+///   v = -((l_thigh + l_shank) dy_hip/dt - l_shank dy_knee/dt),
+/// and above place_speed the swing hip's desired angle moves forward (flexion) by
+///   dq = min(place_gain (v - place_speed), 0.5)   (qd_des unchanged),
+/// so a push forward lengthens the next step. Below place_speed nothing changes: a walk
+/// that never reaches it is the walk without placement, bit for bit.
+///
 /// On-line learning (learn = true): each tick also treats the measured joint
 /// motion as a demonstration (kinesthetic teaching: the teaching state z of
 /// every joint advances every tick) and runs RLS updates of the joint type's
@@ -87,6 +97,9 @@
 /// | level_offset_max | 0.02             | [0, 0.5]            | rad   |
 /// | retract_angle    | 0 (off)          | [0, 0.5]            | rad   |
 /// | retract_phase    | 5.4              | [0, 2 pi]           | rad   |
+/// | place_gain       | 0 (off)          | [0, 2]              | rad s/m |
+/// | place_speed      | 0.8              | [0, 10]             | m/s   |
+/// | thigh_length     | 0.2 (Table I)    | [1e-3, 10]          | m     |
 /// | q_limit          | 2 pi             | [1e-3, 1000]        | rad   |
 /// | dt_max           | 0.02             | [CPG_DT_MIN, CPG_DT_MAX] | s |
 /// | learn_every      | 4                | 1, 2 or 4           | ticks |
@@ -187,6 +200,9 @@ typedef struct cpg_controller_def
     cpg_scalar level_offset_max;  ///< Clamp of the hip offset estimate, [0, 0.5] [rad].
     cpg_scalar retract_angle;     ///< Swing-leg retraction, [0, 0.5], 0 = off [rad].
     cpg_scalar retract_phase;     ///< Hip phase it starts at, [0, 2 pi] [rad].
+    cpg_scalar place_gain;        ///< Foot placement gain, [0, 2], 0 = off [rad s/m].
+    cpg_scalar place_speed;       ///< Hip speed above which it acts, [0, 10] [m/s].
+    cpg_scalar thigh_length;      ///< Thigh length (shank: level_shank_ratio x it) [m].
     cpg_scalar q_limit;           ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
     cpg_scalar dt_max;            ///< Largest accepted dt, > 0 [s].
     int learn_every; ///< On-line learning: ticks between two updates of one joint, 1, 2 or 4 [-].
@@ -215,6 +231,9 @@ typedef struct cpg_controller_kept
     cpg_scalar level_offset_max;   ///< [rad]
     cpg_scalar retract_q;          ///< -sign_hip retract_angle (robot convention) [rad].
     cpg_scalar retract_phase;      ///< [rad]
+    cpg_scalar place_hip;          ///< place_gain x speed per stance hip rate, signed [rad s].
+    cpg_scalar place_knee;         ///< ... per stance knee rate, signed [rad s].
+    cpg_scalar place_v0;           ///< place_gain place_speed [rad].
     cpg_scalar q_limit;            ///< [rad]
     cpg_scalar dt_max;             ///< [s]
     bool neg[CPG_TYPE_COUNT];      ///< Robot sign per joint type is -1 (else +1).
