@@ -273,6 +273,10 @@ static int print_image(const cpg_controller *c)
     printf("\n            ");
     scalar("retract_q", k->retract_q);
     scalar("retract_phase", k->retract_phase);
+    printf("\n            ");
+    scalar("place_hip", k->place_hip);
+    scalar("place_knee", k->place_knee);
+    scalar("place_v0", k->place_v0);
     scalar("q_limit", k->q_limit);
     scalar("dt_max", k->dt_max);
     printf(".neg = {%s, %s}, ", k->neg[0] ? "true" : "false", k->neg[1] ? "true" : "false");

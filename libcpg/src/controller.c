@@ -691,8 +691,18 @@ CPG_NOINLINE static void controller_place(const cpg_controller *ctl, const cpg_s
     if (e <= CPG_S(0.0))
         return;
     const cpg_scalar dq = e < CPG_S(0.5) ? e : CPG_S(0.5); /* flexion */
-    out->q_des[swing] = d->neg[CPG_TYPE_HIP] ? cpg_sub(out->q_des[swing], dq)
-                                             : cpg_add(out->q_des[swing], dq);
+    out->q_des[swing] =
+        d->neg[CPG_TYPE_HIP] ? cpg_sub(out->q_des[swing], dq) : cpg_add(out->q_des[swing], dq);
+}
+
+/* One joint's PD torque at reading q (calibrated); false for a fault (controller_track). */
+static CPG_ALWAYS_INLINE bool controller_track_joint(cpg_controller *ctl, int j, cpg_scalar q,
+                                                     const cpg_sensors *in, cpg_output *out)
+{
+    if (!cpg_bounded(out->q_des[j]) || !cpg_bounded(out->qd_des[j]))
+        return false;
+    out->torque[j] = cpg_pd_law(&ctl->pd[j], out->q_des[j], out->qd_des[j], q, in->qd[j]);
+    return cpg_abs(out->torque[j]) <= ctl->pd[j].def.tau_max;
 }
 
 /* PD tracking of every joint, and the torque contract: a torque that is not
@@ -707,20 +717,18 @@ CPG_NOINLINE static cpg_status controller_track(cpg_controller *ctl, const cpg_s
      * stance leg's phase stays below about pi), is pulled back. |q_des| <= CPG_VALUE_MAX and
      * retract_q <= 0.5 stay inside the scalar range; the bound below checks the sum. */
     if (ctl->mode == CPG_MODE_WALK)
+    {
         for (int j = CPG_JOINT_L_HIP; j < CPG_JOINT_COUNT; j += 2)
             if (ctl->gait.osc[j].phi >= ctl->def.retract_phase)
                 out->q_des[j] = cpg_add_unchecked(out->q_des[j], ctl->def.retract_q);
-    if (ctl->mode == CPG_MODE_WALK && ctl->def.place_hip != CPG_S(0.0))
-        controller_place(ctl, in, out);
-    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
-    {
-        if (!cpg_bounded(out->q_des[j]) || !cpg_bounded(out->qd_des[j]))
-            return CPG_ERR_NUMERIC;
-        out->torque[j] = cpg_pd_law(&ctl->pd[j], out->q_des[j], out->qd_des[j],
-                                    controller_q(ctl, in, j), in->qd[j]);
-        if (!(cpg_abs(out->torque[j]) <= ctl->pd[j].def.tau_max))
-            return CPG_ERR_NUMERIC;
+        if (ctl->def.place_hip != CPG_S(0.0))
+            controller_place(ctl, in, out);
     }
+    /* per leg, hip then knee: the hip reading's calibration without a test per joint */
+    for (int hip = CPG_JOINT_L_HIP; hip < CPG_JOINT_COUNT; hip += 2)
+        if (!controller_track_joint(ctl, hip, cpg_sub(in->q[hip], ctl->hip_offset), in, out) ||
+            !controller_track_joint(ctl, hip + 1, in->q[hip + 1], in, out))
+            return CPG_ERR_NUMERIC;
     return CPG_OK;
 }
 

@@ -18,7 +18,11 @@ cpg_status cpg_lwr_check_weights(const cpg_scalar *w, int n);
 /// function call at -Os).
 static inline bool cpg_bounded(cpg_scalar x)
 {
+#if defined(CPG_FIXED_POINT) /* a range, not cpg_abs: no saturating negation (M0) */
+    return x >= cpg_neg(CPG_VALUE_MAX) && x <= CPG_VALUE_MAX;
+#else
     return cpg_abs(x) <= CPG_VALUE_MAX;
+#endif
 }
 
 /// The tick-path form of cpg_check_range(x, -max, max): CPG_OK, CPG_ERR_ARG
@@ -72,6 +76,13 @@ void cpg_lwr_attach(struct cpg_lwr *lwr, cpg_scalar *w, cpg_scalar *P);
 #define CPG_NOINLINE __attribute__((noinline))
 #else
 #define CPG_NOINLINE
+#endif
+
+/// Keeps a small helper of the tick inline where -Os would call it (a hint elsewhere).
+#if defined(__GNUC__)
+#define CPG_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define CPG_ALWAYS_INLINE inline
 #endif
 
 /// cpg_lwr_predict_pair without its checks, for a caller that guarantees

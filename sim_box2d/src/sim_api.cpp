@@ -163,7 +163,7 @@ extern "C"
         c.level_gain = 0.3;      // the paper: no calibration (issue 12, sim_box2d/README.md)
         c.retract_angle = 0.05;  // the paper: none (swing-leg retraction, issue 12)
         c.r0 = 0.75;             // Table II: 0.7 (with the retraction: the frequency's level)
-        c.place_gain = 0.2;      // the paper: none (foot placement for pushes, issue 12)
+        c.place_gain = 0.4;      // the paper: none (foot placement for pushes, issue 12)
         return c;
     }
 

@@ -391,11 +391,26 @@ static int test_controller_bad_defs(void)
     bad.internal_cookie = 7;
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_ARG);
     CPG_ENSURE(cpg_test_asserts == a0 + 4);
-    for (int k = 0; k < 28; ++k)
+    for (int k = 0; k < 33; ++k)
     {
         bad = d;
         switch (k)
         {
+        case 28:
+            bad.place_gain = S(-0.1);
+            break;
+        case 29:
+            bad.place_gain = S(2.5);
+            break;
+        case 30:
+            bad.place_speed = S(-0.1);
+            break;
+        case 31:
+            bad.place_speed = S(11.0);
+            break;
+        case 32:
+            bad.thigh_length = S(0.0);
+            break;
         case 25:
             bad.retract_angle = S(-0.01);
             break;
@@ -731,6 +746,72 @@ static int test_controller_retraction(void)
         }
     }
     CPG_ENSURE(pulled[0] > 0 && pulled[1] > 0);
+    return 0;
+}
+
+/* Foot placement against a float64 reference written from controller.h: with hip sign -1
+ * and knee sign +1 the hip's speed over the stance foot is v = (l_t + l_s) qd_hip +
+ * l_s qd_knee of the stance leg (the leg of the last heel strike), and the swing hip's q_des
+ * moves by -min(g (v - v_th), 0.5) where v > v_th; nothing else changes (the DMPs, the
+ * phases, qd_des), and the torque changes by Kp times the shift where neither is clamped.
+ * The joint rates sweep v from -1.4 to 3.4 m/s; ticks within 5 mm/s of v_th are not judged
+ * (Q16.16 may round to the other side). */
+static int test_controller_placement(void)
+{
+    const double g = 0.3, v_th = 0.5, l_t = 0.2, l_s = 0.25;
+    cpg_controller_def d0 = walk_def(false), d1 = d0;
+    d1.place_gain = S(g);
+    d1.place_speed = S(v_th);
+    d1.thigh_length = S(l_t);
+    d1.level_shank_ratio = S(l_s / l_t);
+    static cpg_scalar st1[CPG_CONTROLLER_STORAGE_LEN(NB, 1)];
+    cpg_controller a, b;
+    CPG_ENSURE_OK(cpg_controller_init(&a, &d0, storage, sizeof storage / sizeof storage[0]));
+    CPG_ENSURE_OK(cpg_controller_init(&b, &d1, st1, sizeof st1 / sizeof st1[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output oa, ob;
+    int stance = -1, moved = 0, clamped = 0, still = 0;
+    for (long i = 0; i < 6 * T_TICKS; ++i)
+    {
+        contacts(i, in.contact);
+        const double u = sin(0.013 * (double)i), w = cos(0.029 * (double)i);
+        for (int leg = 0; leg < 2; ++leg)
+        {
+            in.qd[2 * leg] = S(2.0 + 4.0 * u);      /* hip [rad/s] */
+            in.qd[2 * leg + 1] = S(1.0 + 2.0 * w); /* knee [rad/s] */
+        }
+        CPG_ENSURE_OK(cpg_controller_tick(&a, &in, S(DT), &oa));
+        CPG_ENSURE_OK(cpg_controller_tick(&b, &in, S(DT), &ob));
+        if (oa.heel_strike != CPG_LEG_NONE)
+            stance = oa.heel_strike;
+        double dq = 0.0;
+        bool judged = true;
+        if (stance >= 0)
+        {
+            const double v = (l_t + l_s) * D(in.qd[2 * stance]) + l_s * D(in.qd[2 * stance + 1]);
+            judged = fabs(v - v_th) > 0.005;
+            dq = v > v_th ? fmin(g * (v - v_th), 0.5) : 0.0;
+        }
+        const int swing = stance >= 0 ? 2 * (1 - stance) : -1;
+        for (int j = 0; j < CPG_JOINT_COUNT; ++j)
+        {
+            CPG_ENSURE(oa.phi[j] == ob.phi[j] && oa.qd_des[j] == ob.qd_des[j]);
+            const double shift = j == swing ? -dq : 0.0;
+            if (!judged)
+                continue;
+            CPG_ENSURE_NEAR(D(ob.q_des[j]) - D(oa.q_des[j]), shift, 4.0 * TOL_LSB);
+            if (fabs(D(oa.torque[j])) < 1.0 && fabs(D(ob.torque[j])) < 2.9)
+                CPG_ENSURE_NEAR(D(ob.torque[j]) - D(oa.torque[j]), 8.0 * shift, 20.0 * TOL_TAU);
+        }
+        if (judged && swing >= 0)
+        {
+            moved += dq > 0.0 && dq < 0.5;
+            clamped += dq == 0.5;
+            still += dq == 0.0;
+        }
+    }
+    CPG_ENSURE(moved > 0 && clamped > 0 && still > 0); /* every branch was exercised */
     return 0;
 }
 
@@ -1734,6 +1815,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_level);
     CPG_RUN(test_controller_level_geometry);
     CPG_RUN(test_controller_retraction);
+    CPG_RUN(test_controller_placement);
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_forcing_per_joint);
     CPG_RUN(test_controller_online_learning);
