@@ -778,7 +778,7 @@ static int test_controller_placement(void)
         const double u = sin(0.013 * (double)i), w = cos(0.029 * (double)i);
         for (int leg = 0; leg < 2; ++leg)
         {
-            in.qd[2 * leg] = S(2.0 + 4.0 * u);      /* hip [rad/s] */
+            in.qd[2 * leg] = S(2.0 + 4.0 * u);     /* hip [rad/s] */
             in.qd[2 * leg + 1] = S(1.0 + 2.0 * w); /* knee [rad/s] */
         }
         CPG_ENSURE_OK(cpg_controller_tick(&a, &in, S(DT), &oa));
