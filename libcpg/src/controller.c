@@ -673,9 +673,10 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
     return s;
 }
 
-/* Foot placement (controller.h): the swing hip's target forward by place_gain times the
- * stance leg's speed beyond place_speed, at most 0.5 rad. Out of line: off, it costs the
- * tick one compare. */
+/* Foot placement (controller.h): the swing leg's target forward by place_gain times the
+ * stance leg's speed beyond place_speed, at most 0.5 rad: the hip flexed by it and the knee
+ * extended by it (not past straight), so the foot reaches forward. Out of line: off, it
+ * costs the tick one compare. */
 CPG_NOINLINE static void controller_place(const cpg_controller *ctl, const cpg_sensors *in,
                                           cpg_output *out)
 {
@@ -690,9 +691,14 @@ CPG_NOINLINE static void controller_place(const cpg_controller *ctl, const cpg_s
         d->place_v0);
     if (e <= CPG_S(0.0))
         return;
-    const cpg_scalar dq = e < CPG_S(0.5) ? e : CPG_S(0.5); /* flexion */
-    out->q_des[swing] =
-        d->neg[CPG_TYPE_HIP] ? cpg_sub(out->q_des[swing], dq) : cpg_add(out->q_des[swing], dq);
+    const cpg_scalar dq = e < CPG_S(0.5) ? e : CPG_S(0.5);
+    /* in flexion angles y = sign q (the robot's q_des are sign y) */
+    const bool nh = d->neg[CPG_TYPE_HIP], nk = d->neg[CPG_TYPE_KNEE];
+    out->q_des[swing] = signed_by(nh, cpg_add(signed_by(nh, out->q_des[swing]), dq));
+    const cpg_scalar yk = signed_by(nk, out->q_des[swing + 1]);
+    const cpg_scalar yk_min = yk < CPG_S(0.0) ? yk : CPG_S(0.0);
+    const cpg_scalar yk_new = cpg_sub(yk, dq);
+    out->q_des[swing + 1] = signed_by(nk, yk_new > yk_min ? yk_new : yk_min);
 }
 
 /* One joint's PD torque at reading q (calibrated); false for a fault (controller_track). */

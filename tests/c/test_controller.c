@@ -751,9 +751,10 @@ static int test_controller_retraction(void)
 
 /* Foot placement against a float64 reference written from controller.h: with hip sign -1
  * and knee sign +1 the hip's speed over the stance foot is v = (l_t + l_s) qd_hip +
- * l_s qd_knee of the stance leg (the leg of the last heel strike), and the swing hip's q_des
- * moves by -min(g (v - v_th), 0.5) where v > v_th; nothing else changes (the DMPs, the
- * phases, qd_des), and the torque changes by Kp times the shift where neither is clamped.
+ * l_s qd_knee of the stance leg (the leg of the last heel strike); where v > v_th, with
+ * dq = min(g (v - v_th), 0.5), the swing hip's q_des moves by -dq and the swing knee's by
+ * -dq but not below min(its q_des without placement, 0); nothing else changes (the DMPs,
+ * the phases, qd_des), and the torques change by Kp times the shifts where not clamped.
  * The joint rates sweep v from -1.4 to 3.4 m/s; ticks within 5 mm/s of v_th are not judged
  * (Q16.16 may round to the other side). */
 static int test_controller_placement(void)
@@ -797,12 +798,17 @@ static int test_controller_placement(void)
         for (int j = 0; j < CPG_JOINT_COUNT; ++j)
         {
             CPG_ENSURE(oa.phi[j] == ob.phi[j] && oa.qd_des[j] == ob.qd_des[j]);
-            const double shift = j == swing ? -dq : 0.0;
+            const double knee = D(oa.q_des[j]);
+            const double shift = j == swing ? -dq
+                                 : j == swing + 1 && swing >= 0
+                                     ? fmax(knee - dq, fmin(knee, 0.0)) - knee
+                                     : 0.0;
             if (!judged)
                 continue;
             CPG_ENSURE_NEAR(D(ob.q_des[j]) - D(oa.q_des[j]), shift, 4.0 * TOL_LSB);
             if (fabs(D(oa.torque[j])) < 1.0 && fabs(D(ob.torque[j])) < 2.9)
-                CPG_ENSURE_NEAR(D(ob.torque[j]) - D(oa.torque[j]), 8.0 * shift, 20.0 * TOL_TAU);
+                CPG_ENSURE_NEAR(D(ob.torque[j]) - D(oa.torque[j]), D(d0.pd[type_of(j)].kp) * shift,
+                                20.0 * TOL_TAU);
         }
         if (judged && swing >= 0)
         {

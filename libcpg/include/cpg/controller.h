@@ -61,10 +61,12 @@
 /// from the stance leg's joint rates (legs of thigh_length and level_shank_ratio times it,
 /// linearised about the upright leg: cos 1), in flexion angles y = sign q,
 ///   v = -((l_thigh + l_shank) dy_hip/dt - l_shank dy_knee/dt),
-/// and above place_speed the swing hip's desired angle moves forward (flexion) by
-///   dq = min(place_gain (v - place_speed), 0.5)   (qd_des unchanged),
-/// so a push forward lengthens the next step. Below place_speed nothing changes: a walk
-/// that never reaches it is the walk without placement, bit for bit.
+/// and above place_speed the swing leg's desired angles move by
+///   dq = min(place_gain (v - place_speed), 0.5)   (qd_des unchanged):
+/// the swing hip forward (flexion + dq) and the swing knee extended (flexion - dq, not
+/// past straight: y_knee >= min(y_knee pattern, 0)), so the foot reaches forward and a push
+/// forward lengthens the next step. Below place_speed nothing changes: a walk that never
+/// reaches it is the walk without placement, bit for bit.
 ///
 /// On-line learning (learn = true): each tick also treats the measured joint
 /// motion as a demonstration (kinesthetic teaching: the teaching state z of
