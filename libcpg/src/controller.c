@@ -94,6 +94,7 @@ cpg_controller_def cpg_controller_default_def(void)
     d.retract_phase = CPG_S(5.4);
     d.place_gain = CPG_S(0.0); /* the paper: no placement */
     d.place_speed = CPG_S(0.8);
+    d.place_filter = CPG_S(0.01);
     d.thigh_length = CPG_S(0.2); /* Table I */
     d.q_limit = CPG_S(6.28318530717959);
     d.dt_max = CPG_S(0.02);
@@ -214,6 +215,7 @@ static cpg_status controller_check_def(const cpg_controller_def *d)
     s = cpg_status_worst(s, cpg_check_range(d->retract_phase, CPG_S(0.0), CPG_TWO_PI));
     s = cpg_status_worst(s, cpg_check_range(d->place_gain, CPG_S(0.0), CPG_S(2.0)));
     s = cpg_status_worst(s, cpg_check_range(d->place_speed, CPG_S(0.0), CPG_S(10.0)));
+    s = cpg_status_worst(s, cpg_check_range(d->place_filter, CPG_S(0.0), CPG_S(1.0)));
     s = cpg_status_worst(s, cpg_check_range(d->thigh_length, CPG_S(1e-3), CPG_S(10.0)));
     s = cpg_status_worst(s, cpg_check_range(d->q_limit, CPG_S(1e-3), CPG_S(1000.0)));
     s = cpg_status_worst(s, cpg_check_range(d->dt_max, CPG_DT_MIN, CPG_DT_MAX));
@@ -343,6 +345,9 @@ cpg_status cpg_controller_init(cpg_controller *ctl, const cpg_controller_def *de
                                    cpg_mul(def->place_gain, cpg_add(def->thigh_length, l_shank)));
     ctl->def.place_knee = signed_by(def->sign[CPG_TYPE_KNEE] < CPG_S(0.0), g_shank);
     ctl->def.place_v0 = cpg_mul(def->place_gain, def->place_speed);
+    /* a time constant below 1 ms (one tick at 1 kHz) is no filter */
+    ctl->def.place_rate =
+        def->place_filter >= CPG_S(1e-3) ? cpg_div(CPG_S(1.0), def->place_filter) : CPG_S(0.0);
     ctl->def.q_limit = def->q_limit;
     ctl->def.dt_max = def->dt_max;
     ctl->def.learn = def->lwr.learn;
@@ -405,6 +410,7 @@ void cpg_controller_reset(cpg_controller *ctl)
     }
     ctl->time = CPG_S(0.0);
     ctl->hip_offset = CPG_S(0.0);
+    ctl->place_v = CPG_S(0.0);
 #if defined(CPG_FIXED_POINT)
     ctl->time_sub = 0x800u;
 #endif
@@ -674,10 +680,10 @@ static cpg_status controller_cpg(cpg_controller *ctl, const cpg_sensors *in, cpg
 }
 
 /* Foot placement (controller.h): the swing leg's target forward by place_gain times the
- * stance leg's speed beyond place_speed, at most 0.5 rad: the hip flexed by it and the knee
- * extended by it (not past straight), so the foot reaches forward. Out of line: off, it
- * costs the tick one compare. */
-CPG_NOINLINE static void controller_place(const cpg_controller *ctl, const cpg_sensors *in,
+ * stance leg's (filtered) speed beyond place_speed, at most 0.5 rad: the hip flexed by it and
+ * the knee extended by it (not past straight), so the foot reaches forward. Out of line:
+ * off, it costs the tick one compare. */
+CPG_NOINLINE static void controller_place(cpg_controller *ctl, const cpg_sensors *in, cpg_tstep ts,
                                           cpg_output *out)
 {
     const cpg_controller_kept *d = &ctl->def;
@@ -686,9 +692,16 @@ CPG_NOINLINE static void controller_place(const cpg_controller *ctl, const cpg_s
         return;
     const int hip = leg == CPG_LEG_LEFT ? CPG_JOINT_L_HIP : CPG_JOINT_R_HIP;
     const int swing = hip ^ CPG_JOINT_R_HIP; /* the other leg's hip: 0 <-> 2 */
-    const cpg_scalar e = cpg_sub(
-        cpg_add(cpg_mul(d->place_hip, in->qd[hip]), cpg_mul(d->place_knee, in->qd[hip + 1])),
-        d->place_v0);
+    const cpg_scalar v =
+        cpg_add(cpg_mul(d->place_hip, in->qd[hip]), cpg_mul(d->place_knee, in->qd[hip + 1]));
+    cpg_scalar a = CPG_S(1.0);
+    if (d->place_rate > CPG_S(0.0))
+    {
+        a = cpg_tstep_mul(d->place_rate, ts);
+        a = a < CPG_S(1.0) ? a : CPG_S(1.0);
+    }
+    ctl->place_v = cpg_add(ctl->place_v, cpg_mul(a, cpg_sub(v, ctl->place_v)));
+    const cpg_scalar e = cpg_sub(ctl->place_v, d->place_v0);
     if (e <= CPG_S(0.0))
         return;
     const cpg_scalar dq = e < CPG_S(0.5) ? e : CPG_S(0.5);
@@ -717,7 +730,7 @@ static CPG_ALWAYS_INLINE bool controller_track_joint(cpg_controller *ctl, int j,
  * +-CPG_VALUE_MAX (a start-up move too fast for the range) is a fault. Out of
  * line: its frame is not stacked under the on-line RLS update (Cortex-M0). */
 CPG_NOINLINE static cpg_status controller_track(cpg_controller *ctl, const cpg_sensors *in,
-                                                cpg_output *out)
+                                                cpg_tstep ts, cpg_output *out)
 {
     /* Swing-leg retraction (CPG mode): a hip past retract_phase, in its leg's late swing (the
      * stance leg's phase stays below about pi), is pulled back. |q_des| <= CPG_VALUE_MAX and
@@ -728,7 +741,7 @@ CPG_NOINLINE static cpg_status controller_track(cpg_controller *ctl, const cpg_s
             if (ctl->gait.osc[j].phi >= ctl->def.retract_phase)
                 out->q_des[j] = cpg_add_unchecked(out->q_des[j], ctl->def.retract_q);
         if (ctl->def.place_hip != CPG_S(0.0))
-            controller_place(ctl, in, out);
+            controller_place(ctl, in, ts, out);
     }
     /* per leg, hip then knee: the hip reading's calibration without a test per joint */
     for (int hip = CPG_JOINT_L_HIP; hip < CPG_JOINT_COUNT; hip += 2)
@@ -779,7 +792,7 @@ static cpg_status controller_tick(cpg_controller *ctl, const cpg_sensors *raw, c
         struck = ctl->gait.steps != steps;
     }
     if (s == CPG_OK)
-        s = controller_track(ctl, in, out);
+        s = controller_track(ctl, in, ts, out);
     if (s == CPG_OK && struck)
         controller_level(ctl, in); /* for the next tick: this one used the estimate before */
     if (s != CPG_OK)

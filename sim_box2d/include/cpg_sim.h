@@ -82,6 +82,7 @@ extern "C"
         double retract_phase;    ///< Hip phase it starts at, [0, 2 pi] [rad].
         double place_gain;       ///< Foot placement gain, [0, 2], 0 = off [rad s/m].
         double place_speed;      ///< Hip speed above which it acts, [0, 10] [m/s].
+        double place_filter;     ///< Time constant of its low-pass, [0, 1], 0 = none [s].
         double tau_max;          ///< Torque limit per joint [N m].
         int torso_locked;        ///< 1: boom holds torso pitch; 0: free pitch.
         int actuation;           ///< cpg_sim_actuation.

@@ -104,6 +104,7 @@ cpg_controller_def controller_def(const cpg_sim_config &cfg, const Model &m,
     def.retract_phase = S(cfg.retract_phase);
     def.place_gain = S(cfg.place_gain);
     def.place_speed = S(cfg.place_speed);
+    def.place_filter = S(cfg.place_filter);
     {
         // the robot's leg: knee to foot centre over hip to knee (both scale with the legs)
         const BipedParams b;

@@ -106,6 +106,7 @@ extern "C"
         c.retract_phase = D(d.retract_phase);
         c.place_gain = D(d.place_gain);
         c.place_speed = D(d.place_speed);
+        c.place_filter = D(d.place_filter);
         c.tau_max = D(d.pd[CPG_TYPE_HIP].tau_max);
         c.refractory_s = D(d.gait.refractory_s);
         c.startup_duration = D(d.startup_duration);

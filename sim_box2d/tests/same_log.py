@@ -58,7 +58,7 @@ OFF = ["--level-gain", "0"]
 # settings added after both recordings, at their defaults (the same walk): left out of every hash
 ADDED_LATER = ("torso_inertia_kg_m2", "boom_stiffness_Nm_per_rad", "boom_damping_Nms_per_rad",
                "hip_range_rad", "retract_angle_rad", "retract_phase_rad",
-               "place_gain_rad_s_per_m", "place_speed_m_s")
+               "place_gain_rad_s_per_m", "place_speed_m_s", "place_filter_s")
 # model keys added after both recordings (the default hip_range builds the bundled model's r0)
 ADDED_MODEL = ("file", "hip_range_rad", "r0_built")
 # case -> (log sha256, summary sha256) with the walking defaults' level_gain 0.3 (--paper: off)

@@ -391,7 +391,7 @@ static int test_controller_bad_defs(void)
     bad.internal_cookie = 7;
     ENSURE_CTL_UNCHANGED(cpg_controller_init(&ctl, &bad, storage, len), CPG_ERR_ARG);
     CPG_ENSURE(cpg_test_asserts == a0 + 4);
-    for (int k = 0; k < 33; ++k)
+    for (int k = 0; k < 35; ++k)
     {
         bad = d;
         switch (k)
@@ -410,6 +410,12 @@ static int test_controller_bad_defs(void)
             break;
         case 32:
             bad.thigh_length = S(0.0);
+            break;
+        case 33:
+            bad.place_filter = S(-0.01);
+            break;
+        case 34:
+            bad.place_filter = S(1.5);
             break;
         case 25:
             bad.retract_angle = S(-0.01);
@@ -751,8 +757,9 @@ static int test_controller_retraction(void)
 
 /* Foot placement against a float64 reference written from controller.h: with hip sign -1
  * and knee sign +1 the hip's speed over the stance foot is v = (l_t + l_s) qd_hip +
- * l_s qd_knee of the stance leg (the leg of the last heel strike); where v > v_th, with
- * dq = min(g (v - v_th), 0.5), the swing hip's q_des moves by -dq and the swing knee's by
+ * l_s qd_knee of the stance leg (the leg of the last heel strike), low-passed by
+ * v_f += (dt / tau) (v - v_f) on every tick with a stance leg; where v_f > v_th, with
+ * dq = min(g (v_f - v_th), 0.5), the swing hip's q_des moves by -dq and the swing knee's by
  * -dq but not below min(its q_des without placement, 0); nothing else changes (the DMPs,
  * the phases, qd_des), and the torques change by Kp times the shifts where not clamped.
  * The joint rates sweep v from -1.4 to 3.4 m/s; ticks within 5 mm/s of v_th are not judged
@@ -760,11 +767,13 @@ static int test_controller_retraction(void)
 static int test_controller_placement(void)
 {
     const double g = 0.3, v_th = 0.5, l_t = 0.2, l_s = 0.25;
+    const double tau = 1.0 / 64.0; /* exact in both builds: the low-pass step is 1/16 */
     cpg_controller_def d0 = walk_def(false), d1 = d0;
     d1.place_gain = S(g);
     d1.place_speed = S(v_th);
     d1.thigh_length = S(l_t);
     d1.level_shank_ratio = S(l_s / l_t);
+    d1.place_filter = S(tau);
     static cpg_scalar st1[CPG_CONTROLLER_STORAGE_LEN(NB, 1)];
     cpg_controller a, b;
     CPG_ENSURE_OK(cpg_controller_init(&a, &d0, storage, sizeof storage / sizeof storage[0]));
@@ -773,6 +782,7 @@ static int test_controller_placement(void)
     memset(&in, 0, sizeof in);
     cpg_output oa, ob;
     int stance = -1, moved = 0, clamped = 0, still = 0;
+    double v_f = 0.0; /* the low-passed speed [m/s] */
     for (long i = 0; i < 6 * T_TICKS; ++i)
     {
         contacts(i, in.contact);
@@ -791,8 +801,9 @@ static int test_controller_placement(void)
         if (stance >= 0)
         {
             const double v = (l_t + l_s) * D(in.qd[2 * stance]) + l_s * D(in.qd[2 * stance + 1]);
-            judged = fabs(v - v_th) > 0.005;
-            dq = v > v_th ? fmin(g * (v - v_th), 0.5) : 0.0;
+            v_f += (DT / tau) * (v - v_f);
+            judged = fabs(v_f - v_th) > 0.005;
+            dq = v_f > v_th ? fmin(g * (v_f - v_th), 0.5) : 0.0;
         }
         const int swing = stance >= 0 ? 2 * (1 - stance) : -1;
         for (int j = 0; j < CPG_JOINT_COUNT; ++j)

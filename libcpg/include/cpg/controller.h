@@ -61,8 +61,10 @@
 /// from the stance leg's joint rates (legs of thigh_length and level_shank_ratio times it,
 /// linearised about the upright leg: cos 1), in flexion angles y = sign q,
 ///   v = -((l_thigh + l_shank) dy_hip/dt - l_shank dy_knee/dt),
-/// and above place_speed the swing leg's desired angles move by
-///   dq = min(place_gain (v - place_speed), 0.5)   (qd_des unchanged):
+/// low-passed with the time constant place_filter (v_f += min(dt / place_filter, 1) (v - v_f),
+/// every tick of the walk; 0: none), and above place_speed the swing leg's desired angles
+/// move by
+///   dq = min(place_gain (v_f - place_speed), 0.5)   (qd_des unchanged):
 /// the swing hip forward (flexion + dq) and the swing knee extended (flexion - dq, not
 /// past straight: y_knee >= min(y_knee pattern, 0)), so the foot reaches forward and a push
 /// forward lengthens the next step. Below place_speed nothing changes: a walk that never
@@ -101,6 +103,7 @@
 /// | retract_phase    | 5.4              | [0, 2 pi]           | rad   |
 /// | place_gain       | 0 (off)          | [0, 2]              | rad s/m |
 /// | place_speed      | 0.8              | [0, 10]             | m/s   |
+/// | place_filter     | 0.01             | [0, 1]              | s     |
 /// | thigh_length     | 0.2 (Table I)    | [1e-3, 10]          | m     |
 /// | q_limit          | 2 pi             | [1e-3, 1000]        | rad   |
 /// | dt_max           | 0.02             | [CPG_DT_MIN, CPG_DT_MAX] | s |
@@ -204,6 +207,7 @@ typedef struct cpg_controller_def
     cpg_scalar retract_phase;     ///< Hip phase it starts at, [0, 2 pi] [rad].
     cpg_scalar place_gain;        ///< Foot placement gain, [0, 2], 0 = off [rad s/m].
     cpg_scalar place_speed;       ///< Hip speed above which it acts, [0, 10] [m/s].
+    cpg_scalar place_filter;      ///< Time constant of the speed's low-pass, [0, 1], 0 = none [s].
     cpg_scalar thigh_length;      ///< Thigh length (shank: level_shank_ratio x it) [m].
     cpg_scalar q_limit;           ///< Sensor angles beyond +-q_limit are rejected, > 0 [rad].
     cpg_scalar dt_max;            ///< Largest accepted dt, > 0 [s].
@@ -236,6 +240,7 @@ typedef struct cpg_controller_kept
     cpg_scalar place_hip;          ///< place_gain x speed per stance hip rate, signed [rad s].
     cpg_scalar place_knee;         ///< ... per stance knee rate, signed [rad s].
     cpg_scalar place_v0;           ///< place_gain place_speed [rad].
+    cpg_scalar place_rate;         ///< 1 / place_filter, 0 = no filter [1/s].
     cpg_scalar q_limit;            ///< [rad]
     cpg_scalar dt_max;             ///< [s]
     bool neg[CPG_TYPE_COUNT];      ///< Robot sign per joint type is -1 (else +1).
@@ -259,6 +264,7 @@ typedef struct cpg_controller
     cpg_scalar q_start[CPG_JOINT_COUNT];   ///< Posture at the first tick [rad].
     cpg_scalar time;                       ///< Time since init or reset [s].
     cpg_scalar hip_offset; ///< Hip calibration estimate, subtracted from both hip readings [rad].
+    cpg_scalar place_v;    ///< Foot placement: place_gain times the filtered speed [rad].
 #if defined(CPG_FIXED_POINT)
     uint32_t time_sub; ///< time below one LSB [2^-28 s].
 #endif
