@@ -68,12 +68,12 @@ static const cpg_controller fw_image50 = {
     },
     .cycle_y = {{11482, -22561}, {3204, 6244}, },
     .cycle_z = {{-56055, 110055}, {103971, 85347}, },
-    .q_start = {0, 0, 0, 0, }, .time = 0, .hip_offset = 0, .time_sub = 2048u,
+    .q_start = {0, 0, 0, 0, }, .time = 0, .hip_offset = 0, .place_v = 0, .time_sub = 2048u,
     .mode = 0, .learn_slot = 0u, .started = false, .lead_lifted = false,
     .def = {.z0 = {0, 0, }, .startup_duration = 32768, .startup_knee_lift = 26214, .startup_timeout = 32768, .phase_coupling = 524288,
             .phase_error_max = 32768, .level_gain = 0, .level_shank_ratio = 65536, .level_offset_max = 1311,
             .retract_q = 0, .retract_phase = 353894,
-            .place_hip = 0, .place_knee = 0, .place_v0 = 0, .q_limit = 411775, .dt_max = 1311, .neg = {true, false}, .startup_leg = 0u, .learn = false, .learn_every = 4u, .weights_in_place = true, },
+            .place_hip = 0, .place_knee = 0, .place_v0 = 0, .place_rate = 6557202, .q_limit = 411775, .dt_max = 1311, .neg = {true, false}, .startup_leg = 0u, .learn = false, .learn_every = 4u, .weights_in_place = true, },
 };
 #else
 /// Centre tables of the image: cos c_k, then sin c_k (100) [-].
@@ -133,12 +133,12 @@ static const cpg_controller fw_image50 = {
     },
     .cycle_y = {{0.175178155f, -0.344283521f}, {0.0488662533f, 0.0952647328f}, },
     .cycle_z = {{-0.855254889f, 1.67942786f}, {1.58659351f, 1.30236793f}, },
-    .q_start = {0.00000000f, 0.00000000f, 0.00000000f, 0.00000000f, }, .time = 0.00000000f, .hip_offset = 0.00000000f,
+    .q_start = {0.00000000f, 0.00000000f, 0.00000000f, 0.00000000f, }, .time = 0.00000000f, .hip_offset = 0.00000000f, .place_v = 0.00000000f,
     .mode = 0, .learn_slot = 0u, .started = false, .lead_lifted = false,
     .def = {.z0 = {0.00000000f, 0.00000000f, }, .startup_duration = 0.500000000f, .startup_knee_lift = 0.400000006f, .startup_timeout = 0.500000000f, .phase_coupling = 8.00000000f,
             .phase_error_max = 0.500000000f, .level_gain = 0.00000000f, .level_shank_ratio = 1.00000000f, .level_offset_max = 0.0199999996f,
             .retract_q = 0.00000000f, .retract_phase = 5.40000010f,
-            .place_hip = 0.00000000f, .place_knee = 0.00000000f, .place_v0 = 0.00000000f, .q_limit = 6.28318548f, .dt_max = 0.0199999996f, .neg = {true, false}, .startup_leg = 0u, .learn = false, .learn_every = 4u, .weights_in_place = true, },
+            .place_hip = 0.00000000f, .place_knee = 0.00000000f, .place_v0 = 0.00000000f, .place_rate = 100.000000f, .q_limit = 6.28318548f, .dt_max = 0.0199999996f, .neg = {true, false}, .startup_leg = 0u, .learn = false, .learn_every = 4u, .weights_in_place = true, },
 };
 #endif
 

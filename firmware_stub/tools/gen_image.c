@@ -250,6 +250,7 @@ static int print_image(const cpg_controller *c)
     scalars("q_start", c->q_start, CPG_JOINT_COUNT);
     scalar("time", c->time);
     scalar("hip_offset", c->hip_offset);
+    scalar("place_v", c->place_v);
 #if defined(CPG_FIXED_POINT)
     uint("time_sub", c->time_sub);
 #endif
@@ -277,6 +278,7 @@ static int print_image(const cpg_controller *c)
     scalar("place_hip", k->place_hip);
     scalar("place_knee", k->place_knee);
     scalar("place_v0", k->place_v0);
+    scalar("place_rate", k->place_rate);
     scalar("q_limit", k->q_limit);
     scalar("dt_max", k->dt_max);
     printf(".neg = {%s, %s}, ", k->neg[0] ? "true" : "false", k->neg[1] ? "true" : "false");
