@@ -10,8 +10,9 @@ of the left leg's CPG, after 12 s, 30 s walks) on several robots and starts: the
 robot, legs x 0.8 / x 1.25, torso mass x 0.5 / x 1.5, an encoder offset of +10 mrad on all
 four joints, and three true postures perturbed by +-50 mrad (seeds 1-3). A push is survived
 when the walk has not fallen and walks at half its undisturbed speed or more
-(cpg.robustness). One line per setting: pushes survived of 56 forward and of 56 backward,
-the phases where a forward push falls on the nominal robot, and whether the undisturbed walks
+(cpg.robustness). One line per setting: pushes survived of 72 forward and of 72 backward,
+the phases where a forward push falls on the nominal robot, the forward pushes survived per
+condition, and whether the undisturbed walks
 equal those with placement off (the same last omega: the placement never acted), naming
 those that differ.
 Writes OUT/results.txt.
@@ -71,15 +72,16 @@ def main() -> None:
             fwd = [k for k in pushes if k[2] > 0]
             back = [k for k in pushes if k[2] < 0]
             falls = ["%.2f" % k[1] for k in fwd if k[0] == "nominal" and not survived(res, k)]
-            lost = sorted({k[0] for k in fwd if not survived(res, k)})
+            per = ["%s %d" % (n, sum(survived(res, k) for k in fwd if k[0] == n))
+                   for n, _ in CONDITIONS]
             acted = [n for n, _ in CONDITIONS if res[(n, None, 0.0)]["omega_hat_last_rad_s"]
                      != off[(n, None, 0.0)]["omega_hat_last_rad_s"]]
             print("gain %.2f rad s/m above %.1f m/s: forward %d of %d, backward %d of %d survived; "
-                  "nominal robot falls forward at phases [%s]; conditions with a forward fall: %s; "
-                  "undisturbed walks %s" % (
+                  "nominal robot falls forward at phases [%s]; forward survived of 8 per "
+                  "condition: %s; undisturbed walks %s" % (
                       p[0], p[1], sum(survived(res, k) for k in fwd), len(fwd),
                       sum(survived(res, k) for k in back), len(back), ", ".join(falls),
-                      ", ".join(lost) if lost else "none",
+                      ", ".join(per),
                       "as with placement off" if not acted else
                       "as with placement off but for " + ", ".join(acted)), flush=True)
 

@@ -165,6 +165,7 @@ class Sim:
     kp_hip, kp_knee, kd,
     phase_coupling (k_c [1/s], 0 = the paper's reset-only network), phase_error_max,
     level_gain, retract_angle / retract_phase (swing-leg retraction [rad], 0 = off),
+    place_gain [rad s/m] (foot placement, 0 = off) / place_speed [m/s] / place_filter [s],
     tau_max, torso ('locked'|'free'), actuation ('motor'|'torque'), contact
     ('rigid'|'penalty'), substeps, contact_k, contact_c, contact_ct, seed, ...;
     paper=True starts from Table II exactly instead of the walking defaults.

@@ -39,6 +39,11 @@ static void fz_weights(fuzz_in *r, cpg_scalar *w, int n)
 
 static void fz_def(fuzz_in *r, cpg_controller_def *d)
 {
+    /* the sim's walking values as the nominal of the tick's optional terms (off by default,
+     * so that the fuzzed values land near working ones) */
+    d->level_gain = CPG_S(0.3);
+    d->retract_angle = CPG_S(0.05);
+    d->place_gain = CPG_S(0.4);
     cpg_scalar *f[] = {&d->lwr.h,
                        &d->lwr.psi_min,
                        &d->lwr.lambda,
@@ -76,7 +81,16 @@ static void fz_def(fuzz_in *r, cpg_controller_def *d)
                        &d->phase_coupling,
                        &d->phase_error_max,
                        &d->q_limit,
-                       &d->dt_max};
+                       &d->dt_max,
+                       &d->level_gain,
+                       &d->level_shank_ratio,
+                       &d->level_offset_max,
+                       &d->retract_angle,
+                       &d->retract_phase,
+                       &d->place_gain,
+                       &d->place_speed,
+                       &d->place_filter,
+                       &d->thigh_length};
     for (size_t i = 0; i < sizeof f / sizeof f[0]; ++i)
         *f[i] = fz_scalar(r, *f[i]);
     const uint8_t b = fz_u8(r), c = fz_u8(r);

@@ -62,8 +62,9 @@ def test_coupled_fixed_point_is_omega_hat_times_step_time_pi():
 
 
 def test_frequency_converges_and_strikes_land_half_a_cycle_after_reset():
-    # the paper's reset-only network (no phase coupling, Table II knee gain)
-    w = _walk(20.0, omega0=4.78, K=0.5, phase_coupling=0.0, kp_knee=6.0)
+    # the paper's reset-only network (no phase coupling, Table II knee gain); it walks at
+    # about 0.75 m/s, where the defaults' foot placement (0.8 m/s) would act: off
+    w = _walk(20.0, omega0=4.78, K=0.5, phase_coupling=0.0, kp_knee=6.0, place_gain=0.0)
     om = np.array(w.summary["omega_per_step_rad_s"][-10:])
     assert np.ptp(om) / om.mean() < 0.05
     # at the fixed point omega_hat * T_step = pi: the striking leg, reset to pi at
@@ -190,6 +191,22 @@ def test_hip_range_scales_a_demonstrators_stride_away(tmp_path):
     assert off["hip_range_rad"] is None and off["r0_built"] == pytest.approx(r0, abs=1e-7)
     with pytest.raises(ValueError, match="hip_range"):
         sim.Sim(model=MODEL, log=False, hip_range=-0.1)
+
+
+def test_foot_placement_catches_the_push_that_fells_the_walk_without_it():
+    # issue 12, target 6: +3 N s on the torso at phase 2.36 of the left leg's CPG (30-40 ms
+    # before the right foot lands) falls without the placement and is walked off with it;
+    # the undisturbed walk never reaches 0.8 m/s over the stance foot: the same log, bit for bit
+    push = dict(push_impulse=3.0, push_time=12.0, push_phase=3 * math.pi / 4)
+    on, off = _walk(16.0, **push), _walk(16.0, place_gain=0.0, **push)
+    assert on.summary["push"]["applied"] and off.summary["push"]["applied"]
+    assert off.summary["fell"] and not on.summary["fell"]
+    assert on.summary["steps"] > off.summary["steps"] + 5
+    a, b = _walk(16.0), _walk(16.0, place_gain=0.0)
+    assert a.log.keys() == b.log.keys()
+    assert all(np.array_equal(a.log[k], b.log[k], equal_nan=True) for k in a.log)
+    with pytest.raises(ValueError, match="place_filter"):
+        sim.Sim(model=MODEL, log=False, place_filter=2.0)
 
 
 @pytest.mark.parametrize("option, value", [("K", 2.0), ("omega0", -1.0), ("tau_max", 0.0),

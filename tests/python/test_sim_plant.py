@@ -74,6 +74,8 @@ def test_python_libcpg_controller_drives_the_plant_like_the_native_walk():
               "startup_knee_lift": c.startup_knee_lift, "startup_timeout": c.startup_timeout,
               "level_gain": c.level_gain, "level_offset_max": c.level_offset_max,
               "retract_angle": c.retract_angle, "retract_phase": c.retract_phase,
+              "place_gain": c.place_gain, "place_speed": c.place_speed,
+              "place_filter": c.place_filter, "thigh_length": 0.2 * c.leg_scale,
               # the sim's: knee to foot centre over hip to knee (Table I legs of 0.2 m)
               "level_shank_ratio": (0.2 * c.leg_scale - c.foot_radius) / (0.2 * c.leg_scale)}
     ctl = Controller.from_model(Model.load(MODEL), params)
