@@ -92,6 +92,8 @@ cpg_fw_image(cpg_fw_n50 50 0)
 # the images run the walking defaults (phase coupling k_c = 8 /s, main.c); this one the
 # paper's reset-only network (bench_firmware.sh)
 cpg_fw_image(cpg_fw_paper 25 0 FW_PAPER=1)
+# and this one the sim's: with the level calibration, the retraction and the foot placement
+cpg_fw_image(cpg_fw_sim 25 0 FW_SIM=1)
 if(CPG_ONLINE_LEARNING)
   cpg_fw_image(cpg_fw_n25_learn 25 1)
   cpg_fw_image(cpg_fw_n25_learn_paper 25 1 FW_PAPER=1)

@@ -6,7 +6,10 @@
  * Build options: FW_N_BASIS (25 or 50), FW_LEARN (0: runtime, weights read in
  * place from flash; 1: on-line RLS, the controller default learn_every 4),
  * FW_PAPER (0: the walking defaults, phase coupling k_c = 8 /s as the sim's
- * cpg_sim_default_config; 1: the paper's reset-only network, k_c = 0). */
+ * cpg_sim_default_config; 1: the paper's reset-only network, k_c = 0), FW_SIM (1: the
+ * walking defaults plus the tick's optional terms the sim's defaults turn on: hip level
+ * calibration 0.3, swing-leg retraction 0.05 rad from phase 5.4, foot placement 0.4 rad s/m
+ * above 0.8 m/s; bench_firmware.sh measures what they cost). */
 #ifndef FW_DEF_H
 #define FW_DEF_H
 
@@ -20,6 +23,9 @@
 #endif
 #ifndef FW_PAPER
 #define FW_PAPER 0
+#endif
+#ifndef FW_SIM
+#define FW_SIM 0
 #endif
 #if FW_PAPER
 #define FW_PHASE_COUPLING 0.0
@@ -51,6 +57,11 @@ static inline cpg_controller_def fw_def(void)
     def.lwr.learn = FW_LEARN != 0;
     def.weights_in_place = FW_LEARN == 0;
     def.phase_coupling = CPG_S(FW_PHASE_COUPLING);
+#if FW_SIM /* the values of sim_box2d's cpg_sim_default_config */
+    def.level_gain = CPG_S(0.3);
+    def.retract_angle = CPG_S(0.05);
+    def.place_gain = CPG_S(0.4);
+#endif
     return def;
 }
 

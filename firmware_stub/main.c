@@ -18,7 +18,7 @@
  * host (cpg_controller_restore of a const image in flash, data/fw_image*.h,
  * tools/gen_image.c), so that neither init nor its validation is linked.
  *
- * Build options (CMake sets them): FW_N_BASIS, FW_LEARN and FW_PAPER (fw_def.h),
+ * Build options (CMake sets them): FW_N_BASIS, FW_LEARN, FW_PAPER and FW_SIM (fw_def.h),
  * FW_INIT (1: a runtime image initialises as the learning images do, the host
  * check that an image restores what init makes), FW_SYSCLK_HZ (SysTick clock
  * of the board). With FW_HOST the same loop runs on the host without SysTick,
@@ -53,10 +53,13 @@
 #elif FW_N_BASIS == 25 && FW_PAPER
 #include "fw_image25_paper.h"
 #define fw_image fw_image25_paper
+#elif FW_N_BASIS == 25 && FW_SIM
+#include "fw_image25_sim.h"
+#define fw_image fw_image25_sim
 #elif FW_N_BASIS == 25
 #include "fw_image25.h"
 #define fw_image fw_image25
-#elif FW_N_BASIS == 50 && !FW_PAPER
+#elif FW_N_BASIS == 50 && !FW_PAPER && !FW_SIM
 #include "fw_image50.h"
 #define fw_image fw_image50
 #else

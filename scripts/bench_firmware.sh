@@ -52,6 +52,7 @@ printf "%-44s %8s %8s\n" "instructions per tick (QEMU)" "mean" "max"
 for e in "M4F N=25 runtime image (learning compiled out):mps2-an386:m4-runtime:cpg_fw" \
          "M4F N=25 runtime:mps2-an386:m4:cpg_fw" \
          "M4F N=25 runtime, paper k_c 0:mps2-an386:m4:cpg_fw_paper" \
+         "M4F N=25 runtime image, the sim's defaults:mps2-an386:m4-runtime:cpg_fw_sim" \
          "M4F N=25 RLS learning:mps2-an386:m4:cpg_fw_n25_learn" \
          "M4F N=50 runtime:mps2-an386:m4:cpg_fw_n50" \
          "M4F N=50 RLS learning:mps2-an386:m4:cpg_fw_n50_learn" \
@@ -59,6 +60,7 @@ for e in "M4F N=25 runtime image (learning compiled out):mps2-an386:m4-runtime:c
          "M4F N=25 runtime, -Os (m4-Os):mps2-an386:m4-Os:cpg_fw" \
          "M0 N=25 runtime:microbit:m0:cpg_fw" \
          "M0 N=25 runtime, paper k_c 0:microbit:m0:cpg_fw_paper" \
+         "M0 N=25 runtime, the sim's defaults:microbit:m0:cpg_fw_sim" \
          "M0 N=25 RLS learning:microbit:m0:cpg_fw_n25_learn" \
          "M0 N=50 runtime:microbit:m0:cpg_fw_n50" \
          "M0 N=50 RLS learning:microbit:m0:cpg_fw_n50_learn"; do

@@ -41,11 +41,12 @@ for v in float q16; do
   cmake --build $B/host-$v --target cpg -j2 >/dev/null
   def=""; [ $v = q16 ] && def=-DCPG_FIXED_POINT
   # l0, l1: the images' walking defaults (coupling k_c 8); l1p: learning, the paper's k_c 0;
-  # l0i: the runtime loop initialised on the MCU instead of restoring the image (FW_INIT)
-  for cfg in l0:0:0:0 l0i:0:0:1 l1:1:0:1 l1p:1:1:1; do
-    IFS=: read -r tag learn paper init <<<"$cfg"
+  # l0i: the runtime loop initialised on the MCU instead of restoring the image (FW_INIT);
+  # ls: the sim's walking defaults (level calibration, retraction, foot placement; FW_SIM)
+  for cfg in l0:0:0:0:0 l0i:0:0:1:0 l1:1:0:1:0 l1p:1:1:1:0 ls:0:0:0:1; do
+    IFS=: read -r tag learn paper init simdef <<<"$cfg"
     cc -std=c99 -O2 -ffp-contract=off $def -DFW_HOST -DFW_N_BASIS=25 -DFW_LEARN=$learn \
-      -DFW_PAPER=$paper -DFW_INIT=$init -Ifirmware_stub -Ifirmware_stub/data -Ilibcpg/include firmware_stub/main.c \
+      -DFW_PAPER=$paper -DFW_SIM=$simdef -DFW_INIT=$init -Ifirmware_stub -Ifirmware_stub/data -Ilibcpg/include firmware_stub/main.c \
       firmware_stub/hal_replay.c $B/host-$v/libcpg/libcpg.a -lm -o $B/host-$v/fw_host_$tag
     $B/host-$v/fw_host_$tag > $B/host-$v/replay_$tag.log
   done
@@ -109,7 +110,9 @@ echo "== firmware: QEMU replays against the host build"
 # float: within 1e-4 N m, every replay (learning and the phase coupling included): sin, cos
 # and exp are libcpg's own (scalar.h), so host and target no longer differ by the ulp of
 # two libms that the learning and the coupling used to amplify to 3e-4 N m
-for cfg in cpg_fw:l0 cpg_fw_n25_learn:l1 cpg_fw_n25_learn_paper:l1p; do
+# (cpg_fw_sim: the replay is an undisturbed walk, so the placement runs its speed filter and
+# never shifts; the level calibration and the retraction act)
+for cfg in cpg_fw:l0 cpg_fw_n25_learn:l1 cpg_fw_n25_learn_paper:l1p cpg_fw_sim:ls; do
   IFS=: read -r img tag <<<"$cfg"
   timeout 600 qemu-system-arm -M microbit "${QEMU_FLAGS[@]}" -kernel $B/m0/firmware_stub/$img.elf \
     > $B/m0/$img.log 2>&1 || { echo "qemu microbit $img failed"; fail=1; }
