@@ -697,7 +697,7 @@ CPG_NOINLINE static void controller_place(cpg_controller *ctl, const cpg_sensors
     cpg_scalar a = CPG_S(1.0);
     if (d->place_rate > CPG_S(0.0))
     {
-        a = cpg_tstep_mul(d->place_rate, ts);
+        a = cpg_mul(d->place_rate, ts.dt); /* a filter step: dt rounded is enough */
         a = a < CPG_S(1.0) ? a : CPG_S(1.0);
     }
     ctl->place_v = cpg_add(ctl->place_v, cpg_mul(a, cpg_sub(v, ctl->place_v)));
