@@ -832,6 +832,65 @@ static int test_controller_placement(void)
     return 0;
 }
 
+/* Foot placement's edges, against the same reference as test_controller_placement, one
+ * tick at a time (hip sign -1, knee +1; v = (l_t + l_s) qd_hip + l_s qd_knee of the stance
+ * leg): no shift before the first heel strike (no stance leg); place_filter 0, or a filter
+ * step dt / tau >= 1, is no filter (the shift follows this tick's v); a knee pattern below
+ * straight (y_m knee -1) is not extended further while the hip still moves. */
+static int place_shift(const cpg_controller_def *d, bool strike, double qd_hip, double dt,
+                       double *d_hip, double *d_knee, double *knee)
+{
+    static cpg_scalar s0[CPG_CONTROLLER_STORAGE_LEN(NB, 1)], s1[CPG_CONTROLLER_STORAGE_LEN(NB, 1)];
+    cpg_controller_def off = *d;
+    off.place_gain = S(0.0);
+    cpg_controller a, b;
+    CPG_ENSURE_OK(cpg_controller_init(&a, &off, s0, sizeof s0 / sizeof s0[0]));
+    CPG_ENSURE_OK(cpg_controller_init(&b, d, s1, sizeof s1 / sizeof s1[0]));
+    cpg_sensors in;
+    memset(&in, 0, sizeof in);
+    cpg_output oa, ob;
+    in.contact[CPG_LEG_LEFT] = strike; /* the left foot down: the left leg is the stance leg */
+    for (int i = 0; i < 3; ++i)
+    {
+        in.qd[CPG_JOINT_L_HIP] = S(i == 2 ? qd_hip : 0.0);
+        CPG_ENSURE_OK(cpg_controller_tick(&a, &in, S(dt), &oa));
+        CPG_ENSURE_OK(cpg_controller_tick(&b, &in, S(dt), &ob));
+    }
+    CPG_ENSURE(b.gait.stance_leg == (strike ? CPG_LEG_LEFT : CPG_LEG_NONE));
+    *d_hip = D(ob.q_des[CPG_JOINT_R_HIP]) - D(oa.q_des[CPG_JOINT_R_HIP]);
+    *d_knee = D(ob.q_des[CPG_JOINT_R_KNEE]) - D(oa.q_des[CPG_JOINT_R_KNEE]);
+    *knee = D(oa.q_des[CPG_JOINT_R_KNEE]); /* the swing knee's pattern (knee sign +1) */
+    CPG_ENSURE(ob.q_des[CPG_JOINT_L_HIP] == oa.q_des[CPG_JOINT_L_HIP] &&
+               ob.q_des[CPG_JOINT_L_KNEE] == oa.q_des[CPG_JOINT_L_KNEE]);
+    return 0;
+}
+
+static int test_controller_placement_edges(void)
+{
+    const double g = 0.4, v_th = 0.5, l = 0.2 + 0.2, qd = 3.0; /* v 1.2 m/s: dq 0.28 */
+    const double dq = g * (l * qd - v_th);
+    cpg_controller_def d = walk_def(false);
+    d.place_gain = S(g);
+    d.place_speed = S(v_th);
+    d.place_filter = S(0.0);
+    double h = 0.0, k = 0.0, y = 0.0;
+    CPG_ENSURE(place_shift(&d, false, qd, DT, &h, &k, &y) == 0);
+    CPG_ENSURE(h == 0.0 && k == 0.0);
+    CPG_ENSURE(place_shift(&d, true, qd, DT, &h, &k, &y) == 0);
+    CPG_ENSURE_NEAR(h, -dq, 4.0 * TOL_LSB);
+    CPG_ENSURE(y > 0.0);
+    CPG_ENSURE_NEAR(k, fmax(y - dq, 0.0) - y, 4.0 * TOL_LSB);
+    d.place_filter = S(0.005);
+    CPG_ENSURE(place_shift(&d, true, qd, 0.01, &h, &k, &y) == 0); /* dt / tau = 2: clamped to 1 */
+    CPG_ENSURE_NEAR(h, -dq, 4.0 * TOL_LSB);
+    d.place_filter = S(0.0);
+    d.dmp[CPG_TYPE_KNEE].y_m = S(-1.0);
+    CPG_ENSURE(place_shift(&d, true, qd, DT, &h, &k, &y) == 0);
+    CPG_ENSURE_NEAR(h, -dq, 4.0 * TOL_LSB);
+    CPG_ENSURE(y < 0.0 && k == 0.0);
+    return 0;
+}
+
 static int test_controller_level_geometry(void)
 {
 #if defined(CPG_FIXED_POINT)
@@ -1294,6 +1353,14 @@ static int test_controller_forcing_per_joint(void)
     memset(&in, 0, sizeof in);
     in.q[CPG_JOINT_L_HIP] = S(900.0);
     cpg_status st = CPG_OK;
+    for (int i = 0; i < 10 && st == CPG_OK; ++i)
+        st = cpg_controller_tick(&ctl, &in, S(DT), &out);
+    CPG_ENSURE(st == CPG_ERR_NUMERIC && ctl.mode == CPG_MODE_FAULT && zero_torques(&out));
+    /* the same from a knee (the PD loop tracks hips and knees in separate branches) */
+    CPG_ENSURE_OK(cpg_controller_init(&ctl, &d, storage, sizeof storage / sizeof storage[0]));
+    memset(&in, 0, sizeof in);
+    in.q[CPG_JOINT_R_KNEE] = S(900.0);
+    st = CPG_OK;
     for (int i = 0; i < 10 && st == CPG_OK; ++i)
         st = cpg_controller_tick(&ctl, &in, S(DT), &out);
     CPG_ENSURE(st == CPG_ERR_NUMERIC && ctl.mode == CPG_MODE_FAULT && zero_torques(&out));
@@ -1833,6 +1900,7 @@ int main(int argc, char **argv)
     CPG_RUN(test_controller_level_geometry);
     CPG_RUN(test_controller_retraction);
     CPG_RUN(test_controller_placement);
+    CPG_RUN(test_controller_placement_edges);
     CPG_RUN(test_controller_run_batch);
     CPG_RUN(test_controller_forcing_per_joint);
     CPG_RUN(test_controller_online_learning);
