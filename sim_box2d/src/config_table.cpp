@@ -85,7 +85,7 @@ const ConfigField kFields[] = {
      "hip phase from which the retraction applies"},
     {"--place-gain", "G", "place_gain_rad_s_per_m", nullptr, "rad s/m", FieldKind::Real,
      OFF(place_gain), 0, nullptr, Owner::Libcpg, kNone, kNone, Group::Controller,
-     "foot placement: the swing hip forward by G x the hip speed beyond --place-speed (0: off)"},
+     "foot placement: swing hip forward, knee extended by G x the speed beyond --place-speed"},
     {"--place-speed", "V", "place_speed_m_s", nullptr, "m/s", FieldKind::Real, OFF(place_speed),
      0, nullptr, Owner::Libcpg, kNone, kNone, Group::Controller,
      "hip speed over the stance foot above which foot placement acts"},
