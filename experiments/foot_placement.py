@@ -24,9 +24,9 @@ import math
 
 import common
 from cpg import robustness, robustness_frequency as rf
-from cpg import walks
+from cpg import sim, walks
 
-_C = walks.sim.lib.cpg_sim_default_config()
+_C = sim.lib.cpg_sim_default_config()
 DEFAULT = (_C.place_gain, _C.place_speed)  #: the sim's [rad s/m], [m/s]
 POINTS = [DEFAULT, (0.2, 0.8), (0.3, 0.8), (0.6, 0.8), (0.4, 0.6), (0.4, 1.0), (0.0, 0.8)]
 CONDITIONS = [("nominal", {}), ("legs x 0.8", {"leg_scale": 0.8}),

@@ -57,13 +57,14 @@
 /// swing leg; the start-up move has none.
 ///
 /// Foot placement (place_gain > 0; a deviation from the paper, off by default, for pushes:
-/// sim_box2d/README.md "Foot placement"): the hip's forward speed over the stance foot,
-/// from the stance leg's joint rates (legs of thigh_length and level_shank_ratio times it,
-/// linearised about the upright leg: cos 1), in flexion angles y = sign q,
+/// sim_box2d/README.md "The defaults now: foot placement"): the hip's speed over the
+/// stance foot, from the stance leg's joint rates (legs of thigh_length and
+/// level_shank_ratio times it, linearised about the upright leg: cos 1), in flexion angles
+/// y = sign q,
 ///   v = -((l_thigh + l_shank) dy_hip/dt - l_shank dy_knee/dt),
-/// low-passed with the time constant place_filter (v_f += min(dt / place_filter, 1) (v - v_f),
-/// every tick of the walk; 0: none), and above place_speed the swing leg's desired angles
-/// move by
+/// low-passed with the time constant place_filter (v_f += min(dt / place_filter, 1)
+/// (v - v_f) on every walking tick with a stance leg; 0: none), and above place_speed the
+/// swing leg's desired angles move by
 ///   dq = min(place_gain (v_f - place_speed), 0.5)   (qd_des unchanged):
 /// the swing hip forward (flexion + dq) and the swing knee extended (flexion - dq, not
 /// past straight: y_knee >= min(y_knee pattern, 0)), so the foot reaches forward and a push
