@@ -110,8 +110,8 @@ echo "== firmware: QEMU replays against the host build"
 # float: within 1e-4 N m, every replay (learning and the phase coupling included): sin, cos
 # and exp are libcpg's own (scalar.h), so host and target no longer differ by the ulp of
 # two libms that the learning and the coupling used to amplify to 3e-4 N m
-# (cpg_fw_sim: the replay is an undisturbed walk, so the placement runs its speed filter and
-# never shifts; the level calibration and the retraction act)
+# (cpg_fw_sim: the level calibration, the retraction and the placement act; the replay's
+# kinematic walk crosses place_speed, so the placement shifts in part of its ticks)
 for cfg in cpg_fw:l0 cpg_fw_n25_learn:l1 cpg_fw_n25_learn_paper:l1p cpg_fw_sim:ls; do
   IFS=: read -r img tag <<<"$cfg"
   timeout 600 qemu-system-arm -M microbit "${QEMU_FLAGS[@]}" -kernel $B/m0/firmware_stub/$img.elf \

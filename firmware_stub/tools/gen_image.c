@@ -251,6 +251,8 @@ static int print_image(const cpg_controller *c)
     scalar("time", c->time);
     scalar("hip_offset", c->hip_offset);
     scalar("place_v", c->place_v);
+    scalar("place_a", c->place_a);
+    scalar("place_dt", c->place_dt);
 #if defined(CPG_FIXED_POINT)
     uint("time_sub", c->time_sub);
 #endif

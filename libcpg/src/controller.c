@@ -411,6 +411,8 @@ void cpg_controller_reset(cpg_controller *ctl)
     ctl->time = CPG_S(0.0);
     ctl->hip_offset = CPG_S(0.0);
     ctl->place_v = CPG_S(0.0);
+    ctl->place_a = CPG_S(0.0);
+    ctl->place_dt = CPG_S(0.0); /* no tick yet: dt > 0 makes the first tick set place_a */
 #if defined(CPG_FIXED_POINT)
     ctl->time_sub = 0x800u;
 #endif
@@ -694,16 +696,24 @@ CPG_NOINLINE static void controller_place(cpg_controller *ctl, const cpg_sensors
     const int swing = hip ^ CPG_JOINT_R_HIP; /* the other leg's hip: 0 <-> 2 */
     const cpg_scalar v =
         cpg_add(cpg_mul(d->place_hip, in->qd[hip]), cpg_mul(d->place_knee, in->qd[hip + 1]));
-    cpg_scalar a = CPG_S(1.0);
-    if (d->place_rate > CPG_S(0.0))
+    if (ts.dt != ctl->place_dt) /* the filter step, made again only when dt changes */
     {
-        a = cpg_mul(d->place_rate, ts.dt); /* a filter step: dt rounded is enough */
-        a = a < CPG_S(1.0) ? a : CPG_S(1.0);
+        cpg_scalar a = CPG_S(1.0);
+        if (d->place_rate > CPG_S(0.0))
+        {
+            a = cpg_mul(d->place_rate, ts.dt); /* a filter step: dt rounded is enough */
+            a = a < CPG_S(1.0) ? a : CPG_S(1.0);
+        }
+        ctl->place_a = a;
+        ctl->place_dt = ts.dt;
     }
-    ctl->place_v = cpg_add(ctl->place_v, cpg_mul(a, cpg_sub(v, ctl->place_v)));
-    const cpg_scalar e = cpg_sub(ctl->place_v, d->place_v0);
-    if (e <= CPG_S(0.0))
+    /* a in [0, 1]: a (v - place_v) is between 0 and v - place_v, so the new place_v is
+     * between place_v and v (or the rail v - place_v saturated at): in range, unchecked */
+    ctl->place_v = cpg_add_unchecked(
+        ctl->place_v, cpg_mul_frac_unchecked(cpg_sub(v, ctl->place_v), ctl->place_a));
+    if (ctl->place_v <= d->place_v0)
         return;
+    const cpg_scalar e = cpg_sub(ctl->place_v, d->place_v0);
     const cpg_scalar dq = e < CPG_S(0.5) ? e : CPG_S(0.5);
     /* in flexion angles y = sign q (the robot's q_des are sign y) */
     const bool nh = d->neg[CPG_TYPE_HIP], nk = d->neg[CPG_TYPE_KNEE];

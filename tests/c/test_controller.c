@@ -763,7 +763,8 @@ static int test_controller_retraction(void)
  * -dq but not below min(its q_des without placement, 0); nothing else changes (the DMPs,
  * the phases, qd_des), and the torques change by Kp times the shifts where not clamped.
  * The joint rates sweep v from -1.4 to 3.4 m/s; ticks within 5 mm/s of v_th are not judged
- * (Q16.16 may round to the other side). */
+ * (Q16.16 may round to the other side). The tick step halves for the last two steps, so a
+ * filter step kept from the first dt fails. */
 static int test_controller_placement(void)
 {
     const double g = 0.3, v_th = 0.5, l_t = 0.2, l_s = 0.25;
@@ -785,6 +786,8 @@ static int test_controller_placement(void)
     double v_f = 0.0; /* the low-passed speed [m/s] */
     for (long i = 0; i < 6 * T_TICKS; ++i)
     {
+        /* the tick step halves for the last two steps: the filter step follows dt */
+        const double dt = i < 4 * T_TICKS ? DT : DT / 2.0;
         contacts(i, in.contact);
         const double u = sin(0.013 * (double)i), w = cos(0.029 * (double)i);
         for (int leg = 0; leg < 2; ++leg)
@@ -792,8 +795,8 @@ static int test_controller_placement(void)
             in.qd[2 * leg] = S(2.0 + 4.0 * u);     /* hip [rad/s] */
             in.qd[2 * leg + 1] = S(1.0 + 2.0 * w); /* knee [rad/s] */
         }
-        CPG_ENSURE_OK(cpg_controller_tick(&a, &in, S(DT), &oa));
-        CPG_ENSURE_OK(cpg_controller_tick(&b, &in, S(DT), &ob));
+        CPG_ENSURE_OK(cpg_controller_tick(&a, &in, S(dt), &oa));
+        CPG_ENSURE_OK(cpg_controller_tick(&b, &in, S(dt), &ob));
         if (oa.heel_strike != CPG_LEG_NONE)
             stance = oa.heel_strike;
         double dq = 0.0;
@@ -801,7 +804,7 @@ static int test_controller_placement(void)
         if (stance >= 0)
         {
             const double v = (l_t + l_s) * D(in.qd[2 * stance]) + l_s * D(in.qd[2 * stance + 1]);
-            v_f += (DT / tau) * (v - v_f);
+            v_f += (dt / tau) * (v - v_f);
             judged = fabs(v_f - v_th) > 0.005;
             dq = v_f > v_th ? fmin(g * (v_f - v_th), 0.5) : 0.0;
         }

@@ -264,6 +264,8 @@ static int test_scalar_fixed_full_range(void)
             const int32_t a = v[i], b = v[j];
             CPG_ENSURE(cpg_add(a, b) == sat_ref((int64_t)a + b));
             CPG_ENSURE(cpg_sub(a, b) == sat_ref((int64_t)a - b));
+            CPG_ENSURE(cpg_neg(a) == sat_ref(-(int64_t)a));
+            CPG_ENSURE(cpg_abs(a) == sat_ref(a < 0 ? -(int64_t)a : a));
             CPG_ENSURE(cpg_mul(a, b) == mul_ref(a, b, 16));
             for (size_t k = 0; k < sizeof mshift / sizeof mshift[0]; ++k)
                 CPG_ENSURE(cpg_mul_shift(a, b, mshift[k]) == mul_ref(a, b, mshift[k]));
@@ -295,13 +297,12 @@ static int test_scalar_fixed_fast_paths(void)
             u = edges[i / 13] % 65537;
         }
         CPG_ENSURE(cpg_mul_unit(a, u) == cpg_mul(a, u));
-        /* the unchecked forms inside their documented domains (lwr.c's window) */
+        /* the unchecked forms inside their documented domains (lwr.c's window; the frac form
+         * for any a, the rails included: controller.c's placement filter) */
         if (a > -0x7FFF0000 && a < 0x7FFF0000)
-        {
             CPG_ENSURE(cpg_mul_unit_unchecked(a, u) == mul_ref(a, u, 16));
-            if (u >= 0)
-                CPG_ENSURE(cpg_mul_frac_unchecked(a, u) == mul_ref(a, u, 16));
-        }
+        if (u >= 0)
+            CPG_ENSURE(cpg_mul_frac_unchecked(a, u) == mul_ref(a, u, 16));
         const cpg_scalar x = (cpg_scalar)((int32_t)(r * 2654435761u) >> 14); /* |x| < 2^18 */
         if (mul_ref(a, x, 16) < CPG_SCALAR_MAX && mul_ref(a, x, 16) > CPG_SCALAR_MIN)
             CPG_ENSURE(cpg_mul_unchecked(a, x) == mul_ref(a, x, 16));

@@ -266,6 +266,8 @@ typedef struct cpg_controller
     cpg_scalar time;                       ///< Time since init or reset [s].
     cpg_scalar hip_offset; ///< Hip calibration estimate, subtracted from both hip readings [rad].
     cpg_scalar place_v;    ///< Foot placement: place_gain times the filtered speed [rad].
+    cpg_scalar place_a;    ///< Foot placement: its filter step at place_dt [-].
+    cpg_scalar place_dt;   ///< The tick step place_a was made for, 0 = none yet [s].
 #if defined(CPG_FIXED_POINT)
     uint32_t time_sub; ///< time below one LSB [2^-28 s].
 #endif

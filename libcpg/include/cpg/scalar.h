@@ -105,7 +105,9 @@ static inline cpg_scalar cpg_sub(cpg_scalar a, cpg_scalar b)
 #endif
 static inline cpg_scalar cpg_neg(cpg_scalar a)
 {
-    return cpg_sat64(-(int64_t)a);
+    /* only -INT32_MIN is out of range; in 32 bits (a 64-bit negation costs a Cortex-M0
+     * a stack round trip) */
+    return a == INT32_MIN ? INT32_MAX : -a;
 }
 
 /// Fixed only: the exact 64-bit product of the raw values [raw^2].
@@ -252,7 +254,8 @@ static inline cpg_scalar cpg_mul_unit_unchecked(cpg_scalar a, cpg_scalar u)
         return ah * u + (int32_t)((al * (uint32_t)u + 32768u) >> 16);
     return ah * u - (int32_t)((al * (uint32_t)-u + 32767u) >> 16);
 }
-/// a * u for u in [0, 1] (a kernel activation) and |a| < 32767: cpg_mul_unit's value, unchecked.
+/// a * u for u in [0, 1] (a kernel activation, a filter step) and any a (|a u| <= |a| is in
+/// range; the two products cannot wrap for u <= 2^16): cpg_mul_unit's value, unchecked.
 static inline cpg_scalar cpg_mul_frac_unchecked(cpg_scalar a, cpg_scalar u)
 {
     return (a >> 16) * u + (int32_t)((((uint32_t)a & 0xFFFFu) * (uint32_t)u + 32768u) >> 16);
