@@ -13,6 +13,14 @@ from typing import Iterator, List, Optional
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def reset_only() -> dict:
+    """The paper's reset-only network as the benchmarks run it (cpg.robustness.NETWORKS:
+    k_c 0, Kp knee 6, r0 0.7 and every optional term of the walking defaults off), so that an
+    experiment's "reset only" is the same network everywhere (a fresh dict: callers add to it)."""
+    from cpg.robustness import NETWORKS  # the sim: only the experiments that walk import it
+    return dict(NETWORKS["reset-only"])
+
+
 def parser(name: str, doc: str) -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog=name, description=doc.split("\n\n")[0])
     ap.add_argument("--model", type=Path,

@@ -32,7 +32,7 @@ from cpg import sim, walks
 
 I_TABLE_I = 4.33e-4  #: Table I's torso inertia [kg m^2]
 TAU_MAX_NM = 3.0  #: the torque limit of the defaults (cpg_pd_default_def) [N m]
-NETWORKS = (("defaults", {}), ("reset only", {"phase_coupling": 0.0, "kp_knee": 6.0}))
+NETWORKS = (("defaults", {}), ("reset only", common.reset_only()))
 VARIANTS = tuple(("I x %g" % k, {"torso_inertia": k * I_TABLE_I}) for k in (1, 3, 10, 30, 100, 300, 1000)) + \
     tuple(("I x 1, tau_max x %g" % k, {"tau_max": k * TAU_MAX_NM}) for k in (2, 4))
 #: Part 2: (name, Kt [N m/rad], Dt [N m s/rad], alpha [-] (1: the stance hip replaced), inertia x)

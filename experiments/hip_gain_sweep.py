@@ -12,7 +12,7 @@ import common
 from cpg import walks
 
 SWEEPS = (("reset-only network (phase_coupling 0, Kp_knee 6, Kd 0.2, y_m hip sym):",
-           {"kp_knee": 6.0, "phase_coupling": 0.0}, (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0)),
+           common.reset_only(), (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0)),
           ("with the defaults' phase coupling (k_c 8 1/s) and Kp_knee 8:",
            {"kp_knee": 8.0, "phase_coupling": 8.0}, (2.0, 4.0, 8.0)))
 

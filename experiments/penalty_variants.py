@@ -15,7 +15,7 @@ import numpy as np
 import common
 from cpg import sim, walks
 
-RESET_ONLY = {"phase_coupling": 0.0, "kp_knee": 6.0}
+RESET_ONLY = common.reset_only()
 VARIANTS = (("rigid", RESET_ONLY),
             ("penalty default (k 2e4, c 100, ct 150, N 8)", dict(RESET_ONLY, contact="penalty")),
             ("ct 300, N 16", dict(RESET_ONLY, contact="penalty", substeps=16, contact_ct=300.0)),

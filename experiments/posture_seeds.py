@@ -12,7 +12,7 @@ import common
 from cpg import walks
 
 NETWORKS = (("defaults (k_c 8, Kp knee 8)", {}),
-            ("reset only (k_c 0, Kp knee 6)", {"phase_coupling": 0.0, "kp_knee": 6.0}))
+            ("reset only (k_c 0, Kp knee 6)", common.reset_only()))
 NOISE_RAD = (0.001, 0.005, 0.02)
 SEEDS = range(1, 11)
 COUPLINGS = tuple(("k_c %g 1/s" % k, {"phase_coupling": k}) for k in (4.0, 16.0, 40.0)) + tuple(

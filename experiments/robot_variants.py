@@ -10,7 +10,7 @@ from __future__ import annotations
 import common
 from cpg import walks
 
-NETWORKS = (("defaults", {}), ("reset only", {"phase_coupling": 0.0, "kp_knee": 6.0}))
+NETWORKS = (("defaults", {}), ("reset only", common.reset_only()))
 VARIANTS = (("torso free", {"torso": "free"}),
             ("torso 1.5 kg", {"torso_mass": 1.5}),
             ("torso 2 kg", {"torso_mass": 2.0}),

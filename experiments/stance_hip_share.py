@@ -24,7 +24,7 @@ from cpg import walks
 
 DURATION_S = 60.0
 NETWORKS = (("defaults (k_c 8)", {}), ("k_c 4", {"phase_coupling": 4.0}),
-            ("reset only", {"phase_coupling": 0.0, "kp_knee": 6.0}))
+            ("reset only", common.reset_only()))
 SHARES = (1.0, 0.75, 0.5, 0.25)
 ROBOTS = (("Table I", {}), ("leg x 0.8", {"leg_scale": 0.8}), ("leg x 1.25", {"leg_scale": 1.25}),
           ("torso x 0.5", {"torso_mass": 0.5}), ("torso x 1.5", {"torso_mass": 1.5}))

@@ -14,6 +14,7 @@ check_targets output), OUT/<set>/studies.json and OUT/results.txt.
 Usage: experiments/target_sets.py [--out DIR] [set ...]  (~1 min on 2 cores)"""
 from __future__ import annotations
 
+import importlib.util
 import json
 import subprocess
 import sys
@@ -23,10 +24,20 @@ import numpy as np
 import common
 from cpg import walks
 
-RESET_ONLY = {"phase_coupling": 0.0, "kp_knee": 6.0}
+RESET_ONLY = common.reset_only()
 PRINCIPLED = common.ROOT / "experiments" / "param_search" / "principled_sets.json"
-FLAGS = {"r0": "--r0", "y_m_knee": "--ym-knee", "y_m_hip": "--ym-hip", "kd": "--kd",
-         "phase_coupling": "--phase-coupling", "kp_knee": "--kp-knee", "contact": "--contact"}
+
+
+def _flags() -> dict:
+    """Sim keyword -> scripts/check_targets.py option, from its own table."""
+    spec = importlib.util.spec_from_file_location("check_targets",
+                                                  common.ROOT / "scripts" / "check_targets.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return {key: flag for flag, key, _, _ in mod.PARAMETERS}
+
+
+FLAGS = _flags()
 # Expected range of 9 independent normal samples in units of their standard deviation: a
 # spread of the 9 final omegas near RANGE9 * se is what the jitter alone would give.
 RANGE9 = 2.970

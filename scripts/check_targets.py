@@ -46,6 +46,10 @@ PARAMETERS = (
     ("--phase-coupling", "phase_coupling", float, "controller phase coupling k_c [1/s], 0 = off"),
     ("--contact", "contact", str, "foot-ground contact, rigid or penalty (sim_box2d/README.md)"),
     ("--substeps", "substeps", int, "Box2D steps per 1 ms tick"),
+    ("--level-gain", "level_gain", float, "hip level calibration gain per heel strike, 0 = off"),
+    ("--hip-range", "hip_range", float, "hip peak-to-peak of the pattern at r0 1 [rad], 0 = as learned"),
+    ("--retract-angle", "retract_angle", float, "swing-leg retraction [rad], 0 = off"),
+    ("--place-gain", "place_gain", float, "foot placement gain [rad s/m], 0 = off"),
 )
 
 

@@ -18,8 +18,9 @@ from __future__ import annotations
 import argparse
 
 from cpg import sim, walks
+from cpg.robustness import NETWORKS as BENCHMARKED
 
-NETWORKS = (("defaults", {}), ("reset only", {"phase_coupling": 0.0, "kp_knee": 6.0}))
+NETWORKS = (("defaults", {}), ("reset only", BENCHMARKED["reset-only"]))
 SEEDS = range(1, 11)
 NOISE_RAD = 0.02
 
