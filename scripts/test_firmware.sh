@@ -67,7 +67,7 @@ cmake -S . -B $B/m4-runtime -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.
   -DCPG_ONLINE_LEARNING=OFF -DCPG_WARNINGS_AS_ERRORS=ON >/dev/null 2>&1
 cmake --build $B/m4 -j2 >/dev/null
 cmake --build $B/m0 -j2 >/dev/null
-cmake --build $B/m4-runtime -j2 --target cpg_fw >/dev/null
+cmake --build $B/m4-runtime -j2 --target cpg_fw cpg_fw_sim >/dev/null
 
 fail=0
 echo "== firmware: the controller images (data/fw_image*.h) are those tools/gen_images.sh prints,"
@@ -126,10 +126,13 @@ for cfg in cpg_fw:l0 cpg_fw_n25_learn:l1 cpg_fw_n25_learn_paper:l1p cpg_fw_sim:l
   "$PY" firmware_stub/tools/compare.py float $B/m4/$img.log $B/host-float/replay_$tag.log 1e-4 || fail=1
 done
 
-timeout 600 qemu-system-arm -M mps2-an386 "${QEMU_FLAGS[@]}" -kernel $B/m4-runtime/firmware_stub/cpg_fw.elf \
-  > $B/m4-runtime/cpg_fw.log 2>&1 || { echo "qemu mps2-an386 runtime cpg_fw failed"; fail=1; }
-echo -n "M4F float cpg_fw (learning compiled out) vs host float: "
-"$PY" firmware_stub/tools/compare.py float $B/m4-runtime/cpg_fw.log $B/host-float/replay_l0.log 1e-4 || fail=1
+for cfg in cpg_fw:l0 cpg_fw_sim:ls; do
+  IFS=: read -r img tag <<<"$cfg"
+  timeout 600 qemu-system-arm -M mps2-an386 "${QEMU_FLAGS[@]}" -kernel $B/m4-runtime/firmware_stub/$img.elf \
+    > $B/m4-runtime/$img.log 2>&1 || { echo "qemu mps2-an386 runtime $img failed"; fail=1; }
+  echo -n "M4F float $img (learning compiled out) vs host float: "
+  "$PY" firmware_stub/tools/compare.py float $B/m4-runtime/$img.log $B/host-float/replay_$tag.log 1e-4 || fail=1
+done
 
 echo "== firmware: M4F replay against the independent float64 reference (tests/reference/controller_ref.py)"
 # 1e-3 N m: 3e-4 of the 3 N m torque limit, 1.2e-4 rad of tracking at kp = 8 N m/rad; float32

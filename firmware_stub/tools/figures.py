@@ -4,7 +4,8 @@ link maps of a firmware build tree, checked against firmware_stub/targets.txt.
 
     figures.py collect <build/firmware> <out.json>
         reads m4-runtime/cpg_fw.log, m4/cpg_fw_n25_learn.log, m0/cpg_fw.log,
-        m0/cpg_fw_n25_learn.log (lines MODEL, STATS, STACK of main.c) and
+        m0/cpg_fw_n25_learn.log, m4-runtime/cpg_fw_sim.log, m0/cpg_fw_sim.log
+        (lines MODEL, STATS, STACK of main.c) and
         m4-runtime/firmware_stub/cpg_fw.map; writes {figure: value}
     figures.py gate <ci|target> <figures.json>
         prints every figure with its limit and margin; exit 1 if any figure is
@@ -69,12 +70,16 @@ def collect(build, out):
     im = {"m4_runtime": image(build, "m4-runtime", "cpg_fw"),
           "m4_learn": image(build, "m4", "cpg_fw_n25_learn"),
           "m0_runtime": image(build, "m0", "cpg_fw"),
-          "m0_learn": image(build, "m0", "cpg_fw_n25_learn")}
+          "m0_learn": image(build, "m0", "cpg_fw_n25_learn"),
+          "m4_sim": image(build, "m4-runtime", "cpg_fw_sim"),
+          "m0_sim": image(build, "m0", "cpg_fw_sim")}
     fig = {"m4_runtime_mean": im["m4_runtime"]["mean"],
            "m4_learn_mean": im["m4_learn"]["mean"],
            "m0_runtime_mean": im["m0_runtime"]["mean"],
            "m0_learn_mean": im["m0_learn"]["mean"],
            "m0_learn_max": im["m0_learn"]["max"],
+           "m4_sim_mean": im["m4_sim"]["mean"],
+           "m0_sim_mean": im["m0_sim"]["mean"],
            "m4_flash_runtime": lib_flash(os.path.join(build, "m4-runtime", "firmware_stub",
                                                       "cpg_fw.map")),
            "m4_ram_runtime": im["m4_runtime"]["ram"],

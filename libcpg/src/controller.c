@@ -461,14 +461,10 @@ static cpg_status controller_check_sensors(const cpg_controller *ctl, const cpg_
     if (s == CPG_OK && ts.dt > ctl->def.dt_max)
 #endif
         s = CPG_ERR_ARG;
-    /* one compare per value (a NaN fails it), no branch per value; the status only if one fails */
+    /* one compare per value (a NaN fails it) and a branch not taken; the status only if one fails */
     bool ok = true;
-    for (int j = 0; j < CPG_JOINT_COUNT; ++j)
-    {
-        const bool q_ok = cpg_abs(in->q[j]) <= ctl->def.q_limit;
-        const bool qd_ok = cpg_abs(in->qd[j]) <= CPG_VALUE_MAX;
-        ok = ok & q_ok & qd_ok;
-    }
+    for (int j = 0; j < CPG_JOINT_COUNT && ok; ++j)
+        ok = cpg_abs(in->q[j]) <= ctl->def.q_limit && cpg_abs(in->qd[j]) <= CPG_VALUE_MAX;
     for (int j = 0; j < CPG_JOINT_COUNT && !ok; ++j)
     {
         s = cpg_status_worst(s, cpg_check_abs(in->q[j], ctl->def.q_limit));
