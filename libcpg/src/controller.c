@@ -461,7 +461,7 @@ static cpg_status controller_check_sensors(const cpg_controller *ctl, const cpg_
     if (s == CPG_OK && ts.dt > ctl->def.dt_max)
 #endif
         s = CPG_ERR_ARG;
-    /* one compare per value (a NaN fails it) and a branch not taken; the status only if one fails */
+    /* one compare per value (a NaN fails it), a branch not taken; the status only on a failure */
     bool ok = true;
     for (int j = 0; j < CPG_JOINT_COUNT && ok; ++j)
         ok = cpg_abs(in->q[j]) <= ctl->def.q_limit && cpg_abs(in->qd[j]) <= CPG_VALUE_MAX;
