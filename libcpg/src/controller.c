@@ -432,8 +432,9 @@ cpg_status cpg_controller_restore(cpg_controller *ctl, const cpg_controller *ima
     bool ok = image->def.weights_in_place && !image->def.learn && n >= 2 &&
               n <= CPG_LWR_MAX_BASIS && hip->cos_c != NULL && hip->sin_c == hip->cos_c + n &&
               (image->mode == CPG_MODE_STARTUP || image->mode == CPG_MODE_WALK) &&
-              image->def.startup_leg <= CPG_LEG_RIGHT &&   /* an index of the contacts */
-              cpg_abs(image->def.retract_q) <= CPG_S(0.5); /* the tick adds it unchecked */
+              image->def.startup_leg <= CPG_LEG_RIGHT &&     /* an index of the contacts */
+              cpg_abs(image->def.retract_q) <= CPG_S(0.5) && /* the tick adds it unchecked */
+              image->place_a >= CPG_S(0.0) && image->place_a <= CPG_S(1.0); /* a factor, too */
     /* the kernel window's index arithmetic relies on dc = 2 pi / N and n_half <= (N - 1) / 2 */
     const cpg_scalar dc = ok ? cpg_div(CPG_TWO_PI, cpg_from_int(n)) : CPG_S(0.0);
     for (int t = 0; t < CPG_TYPE_COUNT; ++t)

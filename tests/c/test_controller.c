@@ -786,7 +786,6 @@ static int test_controller_placement(void)
     double v_f = 0.0; /* the low-passed speed [m/s] */
     for (long i = 0; i < 6 * T_TICKS; ++i)
     {
-        /* the tick step halves for the last two steps: the filter step follows dt */
         const double dt = i < 4 * T_TICKS ? DT : DT / 2.0;
         contacts(i, in.contact);
         const double u = sin(0.013 * (double)i), w = cos(0.029 * (double)i);
@@ -1755,13 +1754,19 @@ static int test_controller_restore(void)
     CPG_ENSURE_STATUS(cpg_controller_restore(NULL, &image), CPG_ERR_ARG);
     CPG_ENSURE_STATUS(cpg_controller_restore(&c, NULL), CPG_ERR_ARG);
     static cpg_controller bad;
-    for (int k = 0; k < 14; ++k)
+    for (int k = 0; k < 16; ++k)
     {
         bad = image;
         switch (k)
         {
         case 13:
             bad.def.retract_q = S(0.6); /* the tick adds it unchecked: |retract_q| <= 0.5 */
+            break;
+        case 14:
+            bad.place_a = S(1.5); /* the placement filter's step, used unchecked: in [0, 1] */
+            break;
+        case 15:
+            bad.place_a = S(-0.25);
             break;
         case 0:
             bad.def.weights_in_place = false;

@@ -326,11 +326,11 @@ CPG_API cpg_status cpg_controller_def_set_model(cpg_controller_def *def, int n_b
 /// checked: weights read in place, learning off, one n_basis with its centre
 /// spacing 2 pi / N, shared centre tables (cos then sin), a kernel window
 /// within (N - 1) / 2 and CPG_LWR_MAX_WINDOW, a valid leading leg, not in fault
-/// mode, a retraction within 0.5 rad (every index the tick takes from the image, and
-/// the one value it adds without a saturation test; its other values are the tick's
-/// to guard: a non-finite state is a safe stop). ctl gets a copy whose DMPs use ctl's own
-/// regressors (the image's DMP pointers are not read). A running controller of that shape is an
-/// image too (a checkpoint).
+/// mode, a retraction within 0.5 rad and a placement filter step in [0, 1] (every index
+/// the tick takes from the image, and the values it uses without a saturation test; its other
+/// values are the tick's to guard: a non-finite state is a safe stop). ctl gets a copy whose DMPs
+/// use ctl's own regressors (the image's DMP pointers are not read). A running controller of that
+/// shape is an image too (a checkpoint).
 /// @return CPG_OK, CPG_ERR_ARG (NULL, or not an image of that shape); on error
 ///         ctl is unchanged.
 CPG_API cpg_status cpg_controller_restore(cpg_controller *ctl, const cpg_controller *image);
